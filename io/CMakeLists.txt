@@ -10,6 +10,7 @@ add_library(demfem_io
   src/states_h5.cpp
   src/summary.cpp
   src/run_case.cpp
+  src/world.cpp
 )
 add_library(demfem::io ALIAS demfem_io)
 target_include_directories(demfem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

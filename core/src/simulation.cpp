@@ -247,6 +247,32 @@ Status Simulation::step(bool energy) {
   return Status::Ok;
 }
 
+void Simulation::set_velocity(size_t i, const Vec3& v) {
+  p_.v[i] = started_ ? v - (0.5 * dt_) * (p_.inv_mass[i] * p_.f[i] + gravity_) : v;
+}
+
+void Simulation::set_angular_velocity(size_t i, const Vec3& w) {
+  p_.w[i] = started_ && rotations_ ? w - (0.5 * dt_ * p_.inv_inertia[i]) * p_.t[i] : w;
+}
+
+Status Simulation::refresh() {
+  for (size_t i = 0; i < p_.size(); ++i) {
+    if (!finite(p_.x[i]) || !finite(p_.v[i]) || !finite(p_.w[i]))
+      return fail(Status::InvalidArgument,
+                  "node " + std::to_string(p_.id[i]) + ": the position or velocity written is not finite");
+    p_.f[i] = p_.t[i] = {};
+  }
+  try {
+    rebuild(false);
+  } catch (const Error& e) {
+    return fail(e.status(), e.what());
+  } catch (const std::exception& e) {
+    return fail(Status::OutOfMemory, std::string("neighbour list rebuild failed: ") + e.what());
+  }
+  compute_forces(false);
+  return Status::Ok;
+}
+
 Vec3 Simulation::synchronous_v(size_t i) const {
   if (!started_) return p_.v[i];
   return p_.v[i] + (0.5 * dt_) * (p_.inv_mass[i] * p_.f[i] + gravity_);

@@ -86,7 +86,8 @@ void Model::validate() const {
       invalid("node " + std::to_string(node_id[i]) + ": position or velocity is not finite");
   for (const Material& m : materials) {
     const std::string what = "material " + std::to_string(m.id);
-    if (!(m.density > 0.0) || !std::isfinite(m.density)) invalid(what + ": density RO must be positive");
+    if (m.kind == MaterialKind::Null ? !(m.density >= 0.0) : !(m.density > 0.0) || !std::isfinite(m.density))
+      invalid(what + ": density RO must be positive");
     if (m.kind == MaterialKind::Viscoelastic) {
       if (!(m.bulk > 0.0) || !(m.g0 > 0.0) || !(m.gi >= 0.0 && m.gi <= m.g0) || !(m.beta >= 0.0))
         invalid(what + ": *MAT_VISCOELASTIC needs BULK > 0, G0 > 0, 0 <= GI <= G0, BETA >= 0");

@@ -59,7 +59,9 @@ Structure::Structure(Model model) : model_(std::move(model)) {
   for (const ElementBlock& block : model_.blocks) {
     const Part& part = model_.parts[static_cast<size_t>(block.part)];
     const Material& mat = model_.materials[static_cast<size_t>(part.material)];
-    if (mat.kind == MaterialKind::Rigid) {
+    if (mat.kind == MaterialKind::Null) {
+      block_kernel_.emplace_back(3, 0);  // a contact surface: no forces, no mass
+    } else if (mat.kind == MaterialKind::Rigid) {
       MassProperties mp;
       if (part.given_inertia) {
         mp.mass = part.mass;

@@ -47,6 +47,15 @@ class Simulation {
   // t of the step just computed (they drive the next kick). Never move,
   // add or reorder spheres through it.
   Particles& particles_for_coupling() { return p_; }
+  // For hosts that edit the state between steps (the C API): set sphere i's
+  // synchronous velocity v(t) or angular velocity w(t) (stored as the
+  // leapfrog values that close to them), or its position; after positions
+  // changed, refresh() rebuilds the lists and recomputes the forces of t
+  // (couplings then add theirs again). Never throw.
+  void set_velocity(size_t i, const Vec3& v);
+  void set_angular_velocity(size_t i, const Vec3& w);
+  void set_position(size_t i, const Vec3& x) { p_.x[i] = x; }
+  Status refresh();
   // Integrate the spheres' rotation even when the DEM's own laws do not turn
   // them (a coupling with friction or rolling resistance does).
   void require_rotations() { rotations_ = true; }

@@ -63,6 +63,10 @@ class DeSurfaceCoupling {
   // surface. The Hertz spring is taken at an overlap of 5 % of the radius.
   double stable_time_step(const Simulation& dem) const;
 
+  // A host that places surface nodes itself (not by x += dt v) tells the
+  // search how far they went, so the early search still sees them.
+  void note_surface_motion(double distance) { moved_nodes_ += distance; }
+
   // The margin the spheres' boxes are inflated by (a Verlet skin).
   double margin() const { return margin_; }
 

@@ -10,6 +10,10 @@ enum class MaterialKind : int {
   Elastic = 0,       // *MAT_ELASTIC / *MAT_001: RO, E, PR
   Rigid = 20,        // *MAT_RIGID / *MAT_020: RO, E, PR, CMO, CON1, CON2
   Viscoelastic = 6,  // *MAT_VISCOELASTIC / *MAT_006: RO, BULK, G0, GI, BETA
+  // A contact surface only (LS-DYNA's *MAT_NULL shells): no stiffness and no
+  // mass; E and PR serve the contact law. Its nodes are driven from outside
+  // (a host code through the C API), never integrated.
+  Null = 9,
 };
 
 struct Material {

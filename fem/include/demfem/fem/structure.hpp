@@ -82,6 +82,12 @@ class Structure {
   // half step too (dt/2 times their power with the current velocities): the
   // step counts the first half itself, as for every external force.
   void add_external_work(double work) { work_.external += work; }
+  // A node of a *MAT_NULL part that a host drives (fixed in x, y and z, so
+  // the step never kicks it): its position and velocity, set after step().
+  void drive_node(size_t node, const Vec3& x, const Vec3& v) {
+    x_[node] = x;
+    v_[node] = v;
+  }
 
   const std::vector<MembraneBlock>& membranes() const { return membranes_; }
   const std::vector<ShellBlock>& shells() const { return shells_; }

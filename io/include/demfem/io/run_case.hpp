@@ -20,6 +20,11 @@ struct RunOptions {
 // after writing the last good output.
 Summary run_case(Deck deck, const RunOptions& options);
 
+class World;
+// The same for a world already built (and maybe stepped): from its time to
+// the deck's end time, with the output of the schedule from its time on.
+Summary run_world(World& world, const RunOptions& options);
+
 // The deck's name with `.out`: "runs/box.k" -> "runs/box.out".
 std::string default_output_dir(const std::string& deck_path);
 
