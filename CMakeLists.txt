@@ -17,6 +17,11 @@ option(DEMFEM_WERROR "Treat warnings as errors" OFF)
 # AVX-512 machines (../shared/DEPENDENCIES.md), so coupling code must not use it.
 option(DEMFEM_NATIVE "Compile core and fem for this machine's CPU (-march=native)" ON)
 
+# The C ABI's version: bumped by every incompatible change of capi/include/demfem/demfem.h,
+# together with the baseline in capi/abi/ (the SONAME is libdemfem.so.<this>).
+set(DEMFEM_ABI_VERSION 1)
+
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DemfemWarnings)
 include(DemfemNative)
@@ -28,6 +33,7 @@ add_subdirectory(core)
 add_subdirectory(fem)
 add_subdirectory(coupling)
 add_subdirectory(io)
+add_subdirectory(capi)
 add_subdirectory(apps)
 
 if(DEMFEM_BUILD_TESTS)

@@ -5,7 +5,10 @@
 #        the tools the side-by-side benchmark uses)
 set -euo pipefail
 
-packages=(build-essential cmake pkg-config libgtest-dev libhdf5-dev libeigen3-dev libfcl-dev libccd-dev)
+# abigail-tools: the C ABI check; python3-numpy and python3-matplotlib: the
+# Python example (ctypes) and its plot, run by the tests.
+packages=(build-essential cmake pkg-config libgtest-dev libhdf5-dev libeigen3-dev libfcl-dev libccd-dev
+  abigail-tools python3 python3-numpy python3-matplotlib)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libbenchmark-dev liggghts lammps python3 time)
 fi

@@ -57,6 +57,7 @@ bool make_output_dir(const std::string& dir, Summary& sum) {
   std::filesystem::create_directories(dir, ec);
   if (!ec) return true;
   sum.status = "error";
+  sum.code = Status::IoError;
   sum.message = dir + ": cannot create the output directory: " + ec.message();
   return false;
 }
@@ -110,6 +111,7 @@ Summary run_world(World& world_, const RunOptions& opt) {
     write_outputs(true, true);
   } catch (const Error& e) {
     sum.status = "error";
+    sum.code = e.status();
     sum.message = e.what();
     return finish(opt.out_dir, sum);
   }
@@ -129,8 +131,9 @@ Summary run_world(World& world_, const RunOptions& opt) {
       const double t_next = sim->time() + dt;
       const bool energy = g.due(t_next, dt) || t_next >= end_time - 1e-9 * dt;
       particle_steps += static_cast<double>(sim->size());
-      if (world->step(energy) != Status::Ok) {
+      if (const Status st = world->step(energy); st != Status::Ok) {
         sum.status = "error";
+        sum.code = st;
         sum.message = world->last_error();
         break;
       }
@@ -160,9 +163,11 @@ Summary run_world(World& world_, const RunOptions& opt) {
     world->close_output();
   } catch (const Error& e) {
     sum.status = "error";
+    sum.code = e.status();
     sum.message = e.what();
   } catch (const std::exception& e) {  // from the engine, which should not throw while stepping
     sum.status = "error";
+    sum.code = Status::InternalError;
     sum.message = std::string("internal error at step ") + std::to_string(sim->steps()) + ": " + e.what();
   }
   sum.end_time = sim->time();

@@ -190,6 +190,15 @@ void World::add_host_forces() {
   }
 }
 
+void World::host_state(size_t s, double* x, double* v) const {
+  const Host& h = hosts_[s];
+  for (uint32_t k = 0; k < h.nodes; ++k)
+    for (int c = 0; c < 3; ++c) {
+      x[3 * k + c] = fem_->positions()[h.first + k][c];
+      v[3 * k + c] = fem_->velocities()[h.first + k][c];
+    }
+}
+
 Status World::set_host_target(size_t s, const double* x, const double* v) {
   Host& h = hosts_[s];
   for (uint32_t k = 0; k < h.nodes; ++k) {

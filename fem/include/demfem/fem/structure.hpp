@@ -78,6 +78,8 @@ class Structure {
   const std::vector<Vec3>& internal_force() const { return fint_; }
   std::vector<Vec3>& external_force() { return fext_; }
   std::vector<Vec3>& external_moment() { return mext_; }
+  const std::vector<Vec3>& external_force() const { return fext_; }
+  const std::vector<Vec3>& external_moment() const { return mext_; }
   // Whoever adds external forces between steps adds the work of their second
   // half step too (dt/2 times their power with the current velocities): the
   // step counts the first half itself, as for every external force.

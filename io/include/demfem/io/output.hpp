@@ -89,6 +89,7 @@ class StatesWriter {
 
 struct Summary {
   std::string status = "ok";
+  Status code = Status::Ok;  // of an error (not written: status and message say it)
   std::string message;
   double end_time = 0.0;
   int64_t steps = 0;

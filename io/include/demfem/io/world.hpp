@@ -74,6 +74,8 @@ class World {
   // the target with the target velocities.
   size_t host_surfaces() const { return hosts_.size(); }
   size_t host_nodes(size_t s) const { return hosts_[s].nodes; }
+  // The nodes' current positions and velocities [3 n].
+  void host_state(size_t s, double* x, double* v) const;
   // v may be nullptr: the secant over the interval. Checks finiteness.
   Status set_host_target(size_t s, const double* x, const double* v);
   void begin_host_interval(double h);
