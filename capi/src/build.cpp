@@ -118,7 +118,19 @@ demfem_contact_def contact_default() {
           d.frict,
           d.normk,
           d.sheark,
-          d.cor};
+          d.cor,
+          d.cap,
+          0,
+          d.gamma,
+          d.capvol,
+          d.capang};
+}
+
+const demfem_domain_def kDomainDefault{sizeof(demfem_domain_def), {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0};
+
+demfem_fe_motion_def motion_default() {
+  const fem::PrescribedMotion m;
+  return {sizeof(demfem_fe_motion_def), 0, 0, m.dof, m.vad, 0, m.scale, m.birth, m.death};
 }
 
 demfem_control_def control_default() {
@@ -366,6 +378,20 @@ demfem_status demfem_contact_set(demfem_world* c_world, const demfem_contact_def
     c.normk = d.normk;
     c.sheark = d.sheark;
     c.cor = d.cor;
+    if (d.capillary != 0 && d.capillary != 1)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capillary must be 0 or 1");
+    if (d.capillary == 1) {
+      if (!(d.gamma > 0.0) || !std::isfinite(d.gamma))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->gamma must be positive");
+      if (!(d.capvol > 0.0) || !std::isfinite(d.capvol))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capvol must be positive");
+      if (!(d.capang >= 0.0 && d.capang < 90.0))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capang must lie in [0, 90) degrees");
+    }
+    c.cap = d.capillary;
+    c.gamma = d.gamma;
+    c.capvol = d.capvol;
+    c.capang = d.capang;
   });
 }
 
@@ -401,6 +427,45 @@ demfem_status demfem_control_set(demfem_world* c_world, const demfem_control_def
         m.body_loads.push_back({k, -1, -d.gravity[k]});
         world->deck.fem.body_loads.push_back({k, -1, -d.gravity[k]});
       }
+  });
+}
+
+demfem_status demfem_body_load_add(demfem_world* c_world, int32_t axis, demfem_id curve, double scale) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_body_load_add", [&] {
+    need_building(world);
+    if (axis < 0 || axis > 2) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "axis must be 0, 1 or 2");
+    need_finite(scale, "scale");
+    const int32_t c = curve_index(world, curve, "curve");
+    // LS-DYNA's sign: the body load's acceleration is -SF * curve.
+    world->deck.model.body_loads.push_back({axis, c, -scale});
+    world->deck.fem.body_loads.push_back({axis, c, -scale});
+  });
+}
+
+demfem_status demfem_domain_def_init(demfem_domain_def* def, int64_t size) {
+  return init_def(def, size, kDomainDefault, "demfem_domain_def_init");
+}
+
+demfem_status demfem_domain_set(demfem_world* c_world, const demfem_domain_def* def) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_domain_set", [&] {
+    need_building(world);
+    const demfem_domain_def d = read_def(def, kDomainDefault, "def");
+    need_finite_vec(d.lo, 1, "def->lo");
+    need_finite_vec(d.hi, 1, "def->hi");
+    Domain& dom = world->deck.model.domain;
+    for (int k = 0; k < 3; ++k) {
+      if (!(d.hi[k] > d.lo[k]))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT,
+             "def->hi[" + std::to_string(k) + "] must lie above def->lo[" + std::to_string(k) + "]");
+      if (d.periodic[k] != 0 && d.periodic[k] != 1)
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->periodic[" + std::to_string(k) + "] must be 0 or 1");
+    }
+    dom.bounded = true;
+    dom.lo = vec(d.lo, 0);
+    dom.hi = vec(d.hi, 0);
+    for (int k = 0; k < 3; ++k) dom.periodic[static_cast<size_t>(k)] = d.periodic[k] == 1;
   });
 }
 
@@ -564,6 +629,57 @@ demfem_status demfem_fe_spc_add(demfem_world* c_world, int64_t count, const int6
         fail(DEMFEM_STATUS_INVALID_ARGUMENT, "node " + std::to_string(node_ids[k]) + " is not an FE node");
     }
     for (int32_t i : index) fm.constraints.push_back({i, static_cast<unsigned>(dofs)});
+  });
+}
+
+demfem_status demfem_fe_load_add(demfem_world* c_world, int64_t node_id, int32_t dof, demfem_id curve,
+                                 double scale) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_fe_load_add", [&] {
+    need_building(world);
+    const int32_t i = world->deck.fem.node_index(node_id);
+    if (i < 0) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "node " + std::to_string(node_id) + " is not an FE node");
+    if (!((dof >= 1 && dof <= 3) || (dof >= 5 && dof <= 7)))
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "dof must be 1-3 (force) or 5-7 (moment)");
+    need_finite(scale, "scale");
+    world->deck.fem.point_loads.push_back({i, dof, curve_index(world, curve, "curve"), scale});
+  });
+}
+
+demfem_status demfem_fe_motion_def_init(demfem_fe_motion_def* def, int64_t size) {
+  return init_def(def, size, motion_default(), "demfem_fe_motion_def_init");
+}
+
+demfem_status demfem_fe_motion_add(demfem_world* c_world, const demfem_fe_motion_def* def) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_fe_motion_add", [&] {
+    need_building(world);
+    const demfem_fe_motion_def d = read_def(def, motion_default(), "def");
+    fem::Model& fm = world->deck.fem;
+    fem::PrescribedMotion m;
+    if (d.node_id != 0) {
+      m.node = fm.node_index(d.node_id);
+      if (m.node < 0)
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "node " + std::to_string(d.node_id) + " is not an FE node");
+    } else {
+      m.rigid_part =
+          static_cast<int32_t>(index_of(world, d.part, Kind::FePart, fm.parts.size(), "def->part"));
+      if (fm.materials[static_cast<size_t>(fm.parts[static_cast<size_t>(m.rigid_part)].material)].kind !=
+          fem::MaterialKind::Rigid)
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->part is not a DEMFEM_FE_RIGID part");
+    }
+    if (!((d.dof >= 1 && d.dof <= 3) || (d.dof >= 5 && d.dof <= 7)))
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->dof must be 1-3 or 5-7");
+    if (d.vad < 0 || d.vad > 2) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->vad must be a DEMFEM_MOTION_*");
+    need_finite(d.scale, "def->scale");
+    if (!(d.death >= d.birth)) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->death must not precede def->birth");
+    m.dof = d.dof;
+    m.vad = d.vad;
+    m.curve = curve_index(world, d.curve, "def->curve");
+    m.scale = d.scale;
+    m.birth = d.birth;
+    m.death = d.death;
+    fm.motions.push_back(m);
   });
 }
 

@@ -176,6 +176,12 @@ typedef struct demfem_contact_def {
   double normk;  /* > 0: scale on the bulk-modulus stiffness; < 0: |NORMK| is Kn (default 0.01) */
   double sheark; /* Kt / Kn (linear; default 2/7) */
   double cor;    /* coefficient of restitution (Hertz; default 1) */
+  /* Capillary bridges (CAP = 1, Rabinovich 2005): */
+  int32_t capillary; /* 1: on */
+  int32_t reserved2;
+  double gamma;  /* liquid surface tension */
+  double capvol; /* bridge volume, fraction of 1/10 of the two sphere volumes */
+  double capang; /* contact angle [degrees] */
 } demfem_contact_def;
 DEMFEM_API demfem_status demfem_contact_def_init(demfem_contact_def* def, int64_t size);
 #define demfem_contact_def_default(def) demfem_contact_def_init((def), (int64_t)sizeof(*(def)))
@@ -196,6 +202,22 @@ typedef struct demfem_control_def {
 DEMFEM_API demfem_status demfem_control_def_init(demfem_control_def* def, int64_t size);
 #define demfem_control_def_default(def) demfem_control_def_init((def), (int64_t)sizeof(*(def)))
 DEMFEM_API demfem_status demfem_control_set(demfem_world* world, const demfem_control_def* def);
+
+/* A body acceleration along one axis (0 x, 1 y, 2 z) of scale * curve(t)
+ * (curve 0: constant 1), on spheres and FE nodes, added to the gravity. */
+DEMFEM_API demfem_status demfem_body_load_add(demfem_world* world, int32_t axis, demfem_id curve, double scale);
+
+/* *DEMFEM_DOMAIN: the simulation box; spheres leaving a non-periodic side
+ * are removed and counted. */
+typedef struct demfem_domain_def {
+  int64_t size;
+  double lo[3], hi[3];
+  int32_t periodic[3]; /* 1: periodic along that axis */
+  int32_t reserved;
+} demfem_domain_def;
+DEMFEM_API demfem_status demfem_domain_def_init(demfem_domain_def* def, int64_t size);
+#define demfem_domain_def_default(def) demfem_domain_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_domain_set(demfem_world* world, const demfem_domain_def* def);
 
 /* *RIGIDWALL_PLANAR: an infinite plane; the spheres are on the normal's side. */
 typedef struct demfem_wall_def {
@@ -247,6 +269,30 @@ DEMFEM_API demfem_status demfem_fe_shells_add(demfem_world* world, demfem_id par
 /* *BOUNDARY_SPC_NODE: dofs bits 0-2 fix x, y, z, bits 3-5 the rotations. */
 DEMFEM_API demfem_status demfem_fe_spc_add(demfem_world* world, int64_t count, const int64_t* node_ids,
                                            int32_t dofs);
+
+/* *LOAD_NODE_POINT: on FE node node_id, along dof (1-3 force x, y, z;
+ * 5-7 moment), scale * curve(t) (curve 0: constant 1). */
+DEMFEM_API demfem_status demfem_fe_load_add(demfem_world* world, int64_t node_id, int32_t dof, demfem_id curve,
+                                            double scale);
+
+#define DEMFEM_MOTION_VELOCITY 0     /* VAD 0 */
+#define DEMFEM_MOTION_ACCELERATION 1 /* VAD 1 */
+#define DEMFEM_MOTION_DISPLACEMENT 2 /* VAD 2 */
+
+/* *BOUNDARY_PRESCRIBED_MOTION_NODE (node_id) or _RIGID (part, a rigid FE part). */
+typedef struct demfem_fe_motion_def {
+  int64_t size;
+  int64_t node_id;  /* an FE node; 0: the rigid part below */
+  demfem_id part;   /* a DEMFEM_FE_RIGID part when node_id is 0 */
+  int32_t dof;      /* 1-3 translation x, y, z; 5-7 rotation */
+  int32_t vad;      /* DEMFEM_MOTION_* */
+  demfem_id curve;  /* 0: constant 1 */
+  double scale;     /* default 1 */
+  double birth, death;
+} demfem_fe_motion_def;
+DEMFEM_API demfem_status demfem_fe_motion_def_init(demfem_fe_motion_def* def, int64_t size);
+#define demfem_fe_motion_def_default(def) demfem_fe_motion_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_fe_motion_add(demfem_world* world, const demfem_fe_motion_def* def);
 
 /* *DEFINE_DE_TO_SURFACE_COUPLING between spheres and FE parts. */
 typedef struct demfem_coupling_def {
