@@ -4,6 +4,8 @@
 # libdemfem.so.<DEMFEM_ABI_VERSION>.
 configure_file(include/demfem/demfem_version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/demfem/demfem_version.h @ONLY)
+# The version node DEMFEM_<ABI version> of every exported symbol.
+configure_file(demfem.map.in ${CMAKE_CURRENT_BINARY_DIR}/demfem.map @ONLY)
 
 add_library(demfem_capi SHARED
   src/errors.cpp
@@ -21,7 +23,7 @@ target_compile_definitions(demfem_capi PRIVATE DEMFEM_BUILDING_LIBRARY)
 # -g: abidw reads the public types from the debug information (the ABI check).
 target_compile_options(demfem_capi PRIVATE -g)
 target_link_options(demfem_capi PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/demfem.map -Wl,--no-undefined)
+  -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/demfem.map -Wl,--no-undefined)
 set_target_properties(demfem_capi PROPERTIES
   OUTPUT_NAME demfem
   EXPORT_NAME demfem
@@ -30,7 +32,7 @@ set_target_properties(demfem_capi PROPERTIES
   C_VISIBILITY_PRESET hidden
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
-  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demfem.map)
+  LINK_DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/demfem.map)
 demfem_warnings(demfem_capi)
 
 install(TARGETS demfem_capi EXPORT demfemTargets

@@ -23,3 +23,10 @@ if(TARGET demfem_coupling_tests)
   find_package(fcl 0.7 REQUIRED CONFIG)  # its imported target is local to coupling/
   target_link_libraries(demfem_coupling_tests PRIVATE fcl)
 endif()
+
+# The C API: its C tests, the Python example, the exported symbols and ABI,
+# and a host program built against the installed library.
+add_subdirectory(capi)
+add_subdirectory(python)
+add_subdirectory(abi)
+add_subdirectory(install)

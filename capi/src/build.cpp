@@ -72,6 +72,23 @@ int32_t sphere_part_index(const Handle* w, demfem_id id) {
   return static_cast<int32_t>(index_of(w, id, Kind::Part, w->deck.model.parts.size(), "def->spheres"));
 }
 
+void need_positive(double v, const char* what) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " must be positive");
+}
+
+void need_poisson(double v, const char* what) {
+  if (!(v > -1.0 && v < 0.5))
+    fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " must lie in (-1, 0.5)");
+}
+
+// RO, E and PR of an elastic material.
+void need_elastic(double density, double youngs, double poisson) {
+  need_positive(density, "def->density");
+  need_positive(youngs, "def->youngs");
+  need_poisson(poisson, "def->poisson");
+}
+
 void need_fraction(double v, const char* what) {
   if (!(v >= 0.0 && v <= 1.0))
     fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " must lie in [0, 1]");
@@ -88,7 +105,7 @@ void fill_coupling(const Handle* w, coupling::CouplingDefinition& c, double fric
   need_nonnegative(frics, "def->frics");
   need_nonnegative(fricd, "def->fricd");
   need_fraction(damp, "def->damp");
-  if (!(sfp > 0.0) || !std::isfinite(sfp)) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->sfp must be positive");
+  need_positive(sfp, "def->sfp");
   need_nonnegative(sft, "def->sft");
   if (bsort < 1) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->bsort must be at least 1");
   c.frics = frics;
@@ -250,12 +267,7 @@ demfem_status demfem_material_add(demfem_world* c_world, const demfem_material_d
     const demfem_material_def d = read_def(def, kMaterialDefault, "def");
     std::vector<Material>& ms = world->deck.model.materials;
     if (d.id != 0) need_unique_id(ms, d.id, "material");
-    if (!(d.density > 0.0) || !std::isfinite(d.density))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->density must be positive");
-    if (!(d.youngs > 0.0) || !std::isfinite(d.youngs))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->youngs must be positive");
-    if (!(d.poisson > -1.0 && d.poisson < 0.5))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->poisson must lie in (-1, 0.5)");
+    need_elastic(d.density, d.youngs, d.poisson);
     Material m;
     m.id = d.id != 0 ? d.id : next_id(ms);
     m.density = d.density;
@@ -381,10 +393,8 @@ demfem_status demfem_contact_set(demfem_world* c_world, const demfem_contact_def
     if (d.capillary != 0 && d.capillary != 1)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capillary must be 0 or 1");
     if (d.capillary == 1) {
-      if (!(d.gamma > 0.0) || !std::isfinite(d.gamma))
-        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->gamma must be positive");
-      if (!(d.capvol > 0.0) || !std::isfinite(d.capvol))
-        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capvol must be positive");
+      need_positive(d.gamma, "def->gamma");
+      need_positive(d.capvol, "def->capvol");
       if (!(d.capang >= 0.0 && d.capang < 90.0))
         fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->capang must lie in [0, 90) degrees");
     }
@@ -537,9 +547,9 @@ demfem_status demfem_fe_part_add(demfem_world* c_world, const demfem_fe_part_def
     if (d.formulation != DEMFEM_SHELL_BELYTSCHKO_TSAY && d.formulation != DEMFEM_SHELL_MEMBRANE)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT,
            "def->formulation must be DEMFEM_SHELL_BELYTSCHKO_TSAY or DEMFEM_SHELL_MEMBRANE");
-    if (!(d.thickness > 0.0) || !std::isfinite(d.thickness))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->thickness must be positive");
+    need_positive(d.thickness, "def->thickness");
     if (d.nip < 1 || d.nip > 10) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->nip must lie in 1..10");
+    need_elastic(d.density, d.youngs, d.poisson);
     fem::Material m;
     m.id = next_id(fm.materials);
     m.kind = d.material == DEMFEM_FE_RIGID ? fem::MaterialKind::Rigid : fem::MaterialKind::Elastic;
@@ -551,7 +561,6 @@ demfem_status demfem_fe_part_add(demfem_world* c_world, const demfem_fe_part_def
     p.formulation = d.formulation == DEMFEM_SHELL_MEMBRANE ? fem::Formulation::Membrane
                                                            : fem::Formulation::BelytschkoTsay;
     p.section.nip = d.nip;
-    // The materials' values are checked with the model (naming the material).
     p.material = fm.add_material(m);
     fm.add_part(p);
     world->fe_thickness.resize(fm.parts.size());
@@ -727,10 +736,8 @@ demfem_status demfem_host_surface_add(demfem_world* c_world, const demfem_host_s
     need(d.connectivity, "def->connectivity");
     need_finite_vec(d.positions, d.node_count, "def->positions");
     need_nonnegative(d.thickness, "def->thickness");
-    if (!(d.youngs > 0.0) || !std::isfinite(d.youngs))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->youngs must be positive");
-    if (!(d.poisson > -1.0 && d.poisson < 0.5))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->poisson must lie in (-1, 0.5)");
+    need_positive(d.youngs, "def->youngs");
+    need_poisson(d.poisson, "def->poisson");
     io::HostSurfaceSpec h;
     h.sphere_part = sphere_part_index(world, d.spheres);
     for (int64_t k = 0; k < d.node_count; ++k) h.x0.push_back(vec(d.positions, static_cast<size_t>(k)));

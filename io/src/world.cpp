@@ -133,10 +133,12 @@ Status World::fail(Status s, const std::string& msg) {
 }
 
 Status World::step(bool energy) {
-  if (before_step_) {
+  if (before_step_) {  // the hook reads the forces of the last step first
     const Status s = before_step_(before_step_user_, *this, dt());
     if (s != Status::Ok) return s;
   }
+  // A plain step's host forces are its own (an advance averages its sub-steps).
+  reset_host_forces();
   return step_once(energy);
 }
 
@@ -226,6 +228,12 @@ void World::begin_host_interval(double h_len) {
     }
     h.t0 = t;
     h.t1 = t + h_len;
+  }
+  reset_host_forces();
+}
+
+void World::reset_host_forces() {
+  for (Host& h : hosts_) {
     std::fill(h.f_sum.begin(), h.f_sum.end(), Vec3{});
     std::fill(h.m_sum.begin(), h.m_sum.end(), Vec3{});
     h.f_count = 0;
@@ -244,12 +252,15 @@ Status World::advance(double h, int64_t& substeps) {
   sim_->set_time_step(dt);
   if (fem_) fem_->set_time_step(dt);
   begin_host_interval(h);
-  for (int64_t k = 0; k < count; ++k) {
-    const Status s = step_once(false);
-    if (s != Status::Ok) return s;
-    ++substeps;
+  Status s = Status::Ok;
+  for (int64_t k = 0; k < count && s == Status::Ok; ++k) {
+    s = step_once(false);
+    if (s == Status::Ok) ++substeps;
   }
-  return Status::Ok;
+  // Plain steps go on with the stable step.
+  sim_->set_time_step(stable_dt_);
+  if (fem_) fem_->set_time_step(stable_dt_);
+  return s;
 }
 
 void World::host_forces(size_t s, double* f, double* m) const {
@@ -274,11 +285,7 @@ Status World::particles_changed() {
     const Status sc = c.add_forces(*sim_, *fem_);
     if (sc != Status::Ok) return fail(sc, c.last_error());
   }
-  for (Host& h : hosts_) {
-    std::fill(h.f_sum.begin(), h.f_sum.end(), Vec3{});
-    std::fill(h.m_sum.begin(), h.m_sum.end(), Vec3{});
-    h.f_count = 0;
-  }
+  reset_host_forces();
   add_host_forces();
   return Status::Ok;
 }

@@ -49,7 +49,7 @@ TEST(World, AdvanceSubCyclesTheHostStepInEqualStableSteps) {
   ASSERT_EQ(w->advance(5.5 * dt, n), Status::Ok);
   EXPECT_EQ(n, 6);
   EXPECT_NEAR(w->time(), 5.5 * dt, 1e-12 * dt);
-  EXPECT_LE(w->dt(), dt);
+  EXPECT_EQ(w->dt(), dt);  // plain steps go on with the stable step
   ASSERT_EQ(w->advance(3.0 * dt, n), Status::Ok);
   EXPECT_EQ(n, 3);
   EXPECT_NEAR(w->time(), 8.5 * dt, 1e-12 * dt);

@@ -55,14 +55,14 @@ extern "C" {
 typedef int32_t demfem_status;
 
 #define DEMFEM_STATUS_OK 0                     /* success */
-#define DEMFEM_STATUS_INVALID_INPUT 1          /* the model is invalid (deck or definition values) */
+#define DEMFEM_STATUS_INVALID_INPUT 1          /* the model is invalid (a deck, or the whole model at initialize) */
 #define DEMFEM_STATUS_NON_FINITE_STATE 2       /* the run has blown up */
 #define DEMFEM_STATUS_TOO_SMALL_PERIODIC_BOX 3 /* periodic box smaller than the interaction range */
 #define DEMFEM_STATUS_IO_ERROR 4               /* a file could not be read or written */
 #define DEMFEM_STATUS_LOCKED 5                 /* called from a host callback during a step */
 #define DEMFEM_STATUS_OUT_OF_MEMORY 6          /* an allocation failed */
 #define DEMFEM_STATUS_INVERTED_ELEMENT 7       /* an FE element collapsed */
-#define DEMFEM_STATUS_INVALID_ARGUMENT 8       /* NULL, a wrong count or size, a NaN */
+#define DEMFEM_STATUS_INVALID_ARGUMENT 8       /* a call's argument: NULL, a wrong count, size or value, a NaN, a 0 id */
 #define DEMFEM_STATUS_WRONG_PHASE 9            /* building call while running, or the reverse */
 #define DEMFEM_STATUS_STALE_ID 10              /* id of another kind, world or a destroyed world */
 #define DEMFEM_STATUS_CALLBACK_FAILED 11       /* a host callback returned a failure */
@@ -355,7 +355,7 @@ DEMFEM_API demfem_status demfem_host_surface_add(demfem_world* world, const demf
  * the world stays in the building phase. */
 DEMFEM_API demfem_status demfem_world_initialize(demfem_world* world);
 
-/* Advances `steps` steps of the world's own time step. */
+/* Advances `steps` steps of the world's own (stable or DTINIT) time step. */
 DEMFEM_API demfem_status demfem_world_step(demfem_world* world, int64_t steps);
 /* Advances until the time reaches `time` (within 1e-9 of a step);
  * steps_taken may be NULL. */
@@ -391,11 +391,14 @@ DEMFEM_API demfem_status demfem_world_stats(const demfem_world* world, demfem_st
  *     the host adds f to its external forces and takes its own step
  *
  * advance() sub-cycles: substeps = ceil(H / dt) steps of H / substeps each
- * (dt: the world's stable step); over them the surface nodes move linearly
- * from their last positions to the new ones, with velocities interpolated
- * linearly too. The forces are the mean over the substeps of the force the
- * spheres put on each node (global axes, model units: an impulse-preserving
- * average), to be added to the host's external force vector.
+ * (dt: the world's stable step, demfem_world_time_step(), which plain steps
+ * use again afterwards); over them the surface nodes move linearly from
+ * their last positions to the new ones, with velocities interpolated
+ * linearly too; past the interval they stay at the target. The forces are
+ * the mean over the substeps of the force the spheres put on each node
+ * (global axes, model units: an impulse-preserving average), to be added to
+ * the host's external force vector. After a plain step (demfem_world_step)
+ * they are that step's; before any step, those of t = 0.
  * ------------------------------------------------------------------------- */
 
 /* positions and velocities [3 count], count = the surface's node count.
@@ -412,8 +415,11 @@ DEMFEM_API demfem_status demfem_host_surface_forces(const demfem_world* world, d
  * _run), for each host surface, the library calls the callback with the time
  * t, the step dt and the forces of the last step on the surface's nodes
  * [3 count]; the callback writes the positions and velocities [3 count] of
- * the nodes at t + dt. Returning anything but DEMFEM_STATUS_OK stops the step
- * before it starts (the world stays at t) with DEMFEM_STATUS_CALLBACK_FAILED.
+ * the nodes at t + dt (the buffers arrive holding their current ones).
+ * Returning anything but DEMFEM_STATUS_OK stops the step before it starts
+ * (the world stays at t) with DEMFEM_STATUS_CALLBACK_FAILED; a non-finite
+ * value written stops it the same way with DEMFEM_STATUS_INVALID_ARGUMENT.
+ * The message names the surface by its number (1: the first added).
  * During the callback the world is locked: only reading calls are allowed. */
 typedef demfem_status (*demfem_host_callback)(void* user, demfem_id surface, double time, double dt,
                                               int64_t count, const double* forces, double* positions,
@@ -436,7 +442,7 @@ DEMFEM_API demfem_status demfem_world_set_host_callback(demfem_world* world, dem
 #define DEMFEM_FIELD_ANGULAR_VELOCITY 3 /* 3: as velocity (spheres only) */
 #define DEMFEM_FIELD_FORCE 4            /* 3: contact force of the last step (FE nodes: external force) */
 #define DEMFEM_FIELD_RADIUS 5           /* 1 (spheres only) */
-#define DEMFEM_FIELD_MASS 6             /* 1 */
+#define DEMFEM_FIELD_MASS 6             /* 1: spheres by copy only (stored as its inverse) */
 
 #define DEMFEM_TYPE_DOUBLE 0
 #define DEMFEM_TYPE_INT64 1

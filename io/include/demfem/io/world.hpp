@@ -79,10 +79,12 @@ class World {
   // v may be nullptr: the secant over the interval. Checks finiteness.
   Status set_host_target(size_t s, const double* x, const double* v);
   void begin_host_interval(double h);
-  // Sub-cycles over a host step h: ceil(h / stable dt) steps of equal length.
+  // Sub-cycles over a host step h: ceil(h / stable dt) steps of equal length;
+  // the step is the stable one again afterwards.
   Status advance(double h, int64_t& substeps);
-  // The mean over the steps of the interval of the forces (and moments) the
-  // spheres put on the nodes; those of the last step when none was taken.
+  // The forces (and moments) the spheres put on the nodes: the mean over the
+  // sub-steps of the last advance, or those of the last step() (of t = 0
+  // before any).
   void host_forces(size_t s, double* f, double* m) const;
 
   // After the spheres' state was written between steps.
@@ -119,6 +121,7 @@ class World {
   };
   void place_hosts();
   void add_host_forces();
+  void reset_host_forces();
   Status step_once(bool energy);
   struct Output;
 
