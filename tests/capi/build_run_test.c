@@ -40,7 +40,7 @@ static demfem_world* make_world(int64_t count, const double* x, const int64_t* i
   for (k = 0; k < count; ++k) radii[k] = RADIUS;
 
   REQUIRE_OK(demfem_world_create(NULL, &w));
-  m.part = check_sphere_part(w, RHO, YOUNGS, POISSON);
+  m.part = check_sphere_part(w, RHO, YOUNGS, POISSON, &m.material);
   REQUIRE_OK(demfem_particles_add(w, m.part, count, x, radii, NULL, ids));
 
   REQUIRE_OK(demfem_contact_def_default(&contact));
@@ -329,7 +329,7 @@ static void body_loads(void) {
   double x[3], v[3], t;
 
   REQUIRE_OK(demfem_world_create(NULL, &w));
-  spheres = check_sphere_part(w, RHO, YOUNGS, POISSON);
+  spheres = check_sphere_part(w, RHO, YOUNGS, POISSON, NULL);
   REQUIRE_OK(demfem_particles_add(w, spheres, 1, x0, r, NULL, NULL));
   REQUIRE_OK(demfem_control_def_default(&control));
   control.end_time = 1.0;
@@ -370,7 +370,7 @@ static void domain(void) {
     int k;
 
     REQUIRE_OK(demfem_world_create(NULL, &w));
-    spheres = check_sphere_part(w, RHO, YOUNGS, POISSON);
+    spheres = check_sphere_part(w, RHO, YOUNGS, POISSON, NULL);
     /* The second sits at rest at x = -0.005: the first, wrapped to
      * -0.009 at the end when periodic, stays 4 mm (2 mm of gap) from it. */
     REQUIRE_OK(demfem_particles_add(w, spheres, 2, x0, r, v0, ids));
@@ -441,7 +441,7 @@ static void fe_by_calls(void) {
   }
   REQUIRE_OK(demfem_world_create(NULL, &w));
   /* One sphere far off: the DEM side of the world. */
-  spheres = check_sphere_part(w, RHO, YOUNGS, POISSON);
+  spheres = check_sphere_part(w, RHO, YOUNGS, POISSON, NULL);
   REQUIRE_OK(demfem_particles_add(w, spheres, 1, far, r, NULL, NULL));
   REQUIRE_OK(demfem_control_def_default(&control));
   control.end_time = 1.0;

@@ -121,8 +121,10 @@ static inline int check_summary(void) {
     }                                                                          \
   } while (0)
 
-/* A sphere material (RO, E, PR) and a part of it in world w: the part's id. */
-static inline demfem_id check_sphere_part(demfem_world* w, double density, double youngs, double poisson) {
+/* A sphere material (RO, E, PR) and a part of it in world w: the part's id,
+ * and the material's in *material (may be NULL). */
+static inline demfem_id check_sphere_part(demfem_world* w, double density, double youngs, double poisson,
+                                          demfem_id* material_out) {
   demfem_material_def mat;
   demfem_part_def part;
   demfem_id material = 0, id = 0;
@@ -134,6 +136,7 @@ static inline demfem_id check_sphere_part(demfem_world* w, double density, doubl
   REQUIRE_OK(demfem_part_def_default(&part));
   part.material = material;
   REQUIRE_OK(demfem_part_add(w, &part, &id));
+  if (material_out) *material_out = material;
   return id;
 }
 

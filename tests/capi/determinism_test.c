@@ -51,7 +51,7 @@ static demfem_world* make_world(int perturb) {
   if (perturb) x[3 * (N / 2)] = nextafter(x[3 * (N / 2)], 1.0);
 
   REQUIRE_OK(demfem_world_create(NULL, &w));
-  spheres = check_sphere_part(w, 2500.0, 1.0e7, 0.3);
+  spheres = check_sphere_part(w, 2500.0, 1.0e7, 0.3, NULL);
   REQUIRE_OK(demfem_particles_add(w, spheres, N, x, r, v, NULL));
 
   REQUIRE_OK(demfem_contact_def_default(&contact));

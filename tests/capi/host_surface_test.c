@@ -53,7 +53,7 @@ static demfem_world* make_world(int surfaces, demfem_id* surface_ids, demfem_id*
   int s;
 
   REQUIRE_OK(demfem_world_create(NULL, &w));
-  spheres = check_sphere_part(w, RHO, 1.0e7, 0.3);
+  spheres = check_sphere_part(w, RHO, 1.0e7, 0.3, NULL);
   REQUIRE_OK(demfem_particles_add(w, spheres, 1, x0, r, NULL, NULL));
   if (part_id) *part_id = spheres;
   REQUIRE_OK(demfem_control_def_default(&control));
