@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 
@@ -23,12 +24,20 @@ Simulation::Simulation(Model model, Particles particles)
   validate();
   cp_ = ContactParameters::from(model_);
   rotations_ = model_.de.rotations() || cp_.tangential;
+  for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k);
   double rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
   for (double r : p_.radius) {
     rmin = std::min(rmin, r);
     rmax = std::max(rmax, r);
   }
-  if (p_.size() == 0) rmin = rmax = 0.0;
+  // The lists and the step are sized for the spheres still to come, too.
+  for (const Injection& in : model_.injections) {
+    rmin = std::min(rmin, in.r_min);
+    rmax = std::max(rmax, in.r_max);
+  }
+  if (p_.size() == 0 && model_.injections.empty()) rmin = rmax = 0.0;
+  next_id_ = std::max<int64_t>(model_.first_injected_id, 1);
+  for (int64_t id : p_.id) next_id_ = std::max(next_id_, id + 1);
   r_min_ = rmin;
   nl_.skin = model_.skin_fraction * 2.0 * rmin;
   nl_.extra_range = cp_.capillary_reach(rmax);
@@ -39,9 +48,25 @@ Simulation::Simulation(Model model, Particles particles)
     const bool open = !model_.domain.bounded || model_.domain.periodic[k];
     keep_lo_[k] = open ? -std::numeric_limits<double>::infinity() : model_.domain.lo[k];
     keep_hi_[k] = open ? std::numeric_limits<double>::infinity() : model_.domain.hi[k];
+    if (model_.active_region.active) {
+      keep_lo_[k] = std::max(keep_lo_[k], model_.active_region.lo[k]);
+      keep_hi_[k] = std::min(keep_hi_[k], model_.active_region.hi[k]);
+    }
   }
   rebuild(true);
-  dt_ = stable_time_step(model_, cp_, p_);
+  if (injectors_.empty()) {
+    dt_ = stable_time_step(model_, cp_, p_);
+  } else {
+    // The smallest sphere of each injection, at its speed, limits the step too.
+    Particles probe = p_;
+    for (const Injection& in : model_.injections) {
+      const double rho =
+          model_.materials[static_cast<size_t>(model_.parts[static_cast<size_t>(in.part)].material)].density;
+      const double m = 4.0 / 3.0 * std::numbers::pi * in.r_min * in.r_min * in.r_min * rho;
+      probe.add(0, in.part, in.r_min, m, 0.0, in.centre, in.velocity);
+    }
+    dt_ = stable_time_step(model_, cp_, probe);
+  }
   if (!(dt_ > 0.0) || !std::isfinite(dt_)) {
     if (p_.size() == 0 && model_.time.dtinit <= 0.0)
       dt_ = model_.time.end_time > 0 ? model_.time.end_time : 1.0;
@@ -119,13 +144,15 @@ void Simulation::rebuild(bool force_sort) {
   const Domain& d = model_.domain;
   const size_t old_n = p_.size();
   std::vector<uint32_t> old_of_new;
-  // Periodic wrap and removal of spheres that left a non-periodic side.
-  if (d.bounded) {
+  // Periodic wrap and removal of spheres that left a non-periodic side or
+  // the active region.
+  const ActiveRegion& region = model_.active_region;
+  if (d.bounded || region.active) {
     std::vector<uint8_t> keep(old_n, 1);
     size_t kept = 0;
     for (size_t i = 0; i < old_n; ++i) {
       Vec3& x = p_.x[i];
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3 && d.bounded; ++k) {
         if (d.periodic[k]) {
           const double len = d.length(k);
           x[k] -= len * std::floor((x[k] - d.lo[k]) / len);
@@ -134,6 +161,10 @@ void Simulation::rebuild(bool force_sort) {
           keep[i] = 0;
         }
       }
+      if (region.active)
+        for (int k = 0; k < 3; ++k)
+          if (x[k] < region.lo[k] || x[k] > region.hi[k]) keep[i] = 0;
+      if (!keep[i]) removed_mass_ += p_.mass(i);
       kept += keep[i];
     }
     if (kept != old_n) {
@@ -231,7 +262,15 @@ Status Simulation::step(bool energy) {
       }
   }
   moved_bound_ += dt_ * std::sqrt(vmax2);
-  if (moved_bound_ > half_skin_ || outside) {
+  bool injected = false;
+  if (!injectors_.empty()) {
+    try {
+      injected = inject();
+    } catch (const std::exception& e) {  // std::bad_alloc
+      return fail(Status::OutOfMemory, std::string("injection failed: ") + e.what());
+    }
+  }
+  if (moved_bound_ > half_skin_ || outside || injected) {
     try {
       rebuild(false);
     } catch (const Error& e) {
@@ -245,6 +284,34 @@ Status Simulation::step(bool energy) {
   compute_forces(energy);
   locked_ = false;
   return Status::Ok;
+}
+
+bool Simulation::inject() {
+  // The spheres appear at the end of the step (t + dt), at rest relative to
+  // the injection velocity: their leapfrog velocity closes to it at t + dt
+  // under the body load (they touch nothing).
+  const double t = time_ + dt_;
+  const Vec3 g = model_.body_acceleration(t);
+  bool any = false;
+  for (Injector& inj : injectors_) {
+    const size_t before = p_.size();
+    if (inj.inject(model_, t, dt_, p_, next_id_) == 0) continue;
+    any = true;
+    for (size_t i = before; i < p_.size(); ++i) p_.v[i] -= (0.5 * dt_) * g;
+  }
+  return any;
+}
+
+int64_t Simulation::injected() const {
+  int64_t n = 0;
+  for (const Injector& inj : injectors_) n += inj.injected();
+  return n;
+}
+
+double Simulation::injected_mass() const {
+  double m = 0.0;
+  for (const Injector& inj : injectors_) m += inj.injected_mass();
+  return m;
 }
 
 void Simulation::set_velocity(size_t i, const Vec3& v) {

@@ -41,6 +41,7 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
     throw Error(Status::InvalidInput, what + ": SFP must be positive and SFT not negative");
   if (def_.bsort <= 0) def_.bsort = 100;
   std::sort(def_.spheres.begin(), def_.spheres.end());
+  std::sort(def_.sphere_parts.begin(), def_.sphere_parts.end());
   for (int c : {def_.lcvx, def_.lcvy, def_.lcvz})
     if (c < -1 || c >= static_cast<int>(fm.curves.size()))
       throw Error(Status::InvalidInput, what + ": a belt velocity curve is not defined");
@@ -145,7 +146,7 @@ double DeSurfaceCoupling::stable_time_step(const Simulation& dem) const {
   const Particles& p = dem.particles();
   double omega2 = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
-    if (!std::binary_search(def_.spheres.begin(), def_.spheres.end(), p.id[i])) continue;
+    if (!coupled(p, i)) continue;
     const double r = p.radius[i];
     const int a = p.part[i];
     double k = 0.0;
@@ -166,11 +167,15 @@ double DeSurfaceCoupling::stable_time_step(const Simulation& dem) const {
   return dem.model().time.tssfac * 0.5 * 2.0 * (std::sqrt(1.0 + z * z) - z) / std::sqrt(omega2);
 }
 
+bool DeSurfaceCoupling::coupled(const Particles& p, size_t i) const {
+  return std::binary_search(def_.sphere_parts.begin(), def_.sphere_parts.end(), p.part[i]) ||
+         std::binary_search(def_.spheres.begin(), def_.spheres.end(), p.id[i]);
+}
+
 void DeSurfaceCoupling::refresh_coupled(const Particles& p) {
   coupled_.clear();
   for (size_t i = 0; i < p.size(); ++i)
-    if (std::binary_search(def_.spheres.begin(), def_.spheres.end(), p.id[i]))
-      coupled_.push_back(static_cast<uint32_t>(i));
+    if (coupled(p, i)) coupled_.push_back(static_cast<uint32_t>(i));
   centre_.resize(coupled_.size());
   radius_.resize(coupled_.size());
 }

@@ -137,6 +137,7 @@ std::vector<coupling::CouplingDefinition> CouplingKeywords::build(const Coupling
       }
       for (size_t s = 0; s < in.particles.size(); ++s)
         if (in.particles.part[s] == p) d.spheres.push_back(in.particles.id[s]);
+      d.sphere_parts.push_back(p);  // and those injected into it later
     };
     auto part_set = [&](int64_t sid, const std::string& field) -> const std::vector<int64_t>& {
       const auto it = in.part_sets.find(sid);
@@ -160,8 +161,12 @@ std::vector<coupling::CouplingDefinition> CouplingKeywords::build(const Coupling
     }
     std::sort(d.spheres.begin(), d.spheres.end());
     d.spheres.erase(std::unique(d.spheres.begin(), d.spheres.end()), d.spheres.end());
+    std::sort(d.sphere_parts.begin(), d.sphere_parts.end());
+    d.sphere_parts.erase(std::unique(d.sphere_parts.begin(), d.sphere_parts.end()), d.sphere_parts.end());
     if (d.spheres.empty())
-      warnings.push_back(w.prefix() + "the coupling has no spheres (DESID " + str(d.desid) + ")");
+      warnings.push_back(w.prefix() + "the coupling has no spheres at the start (DESID " + str(d.desid) +
+                         ")" +
+                         (d.sphere_parts.empty() ? "" : "; spheres injected into its parts will be coupled"));
     // SURFID: FE shell parts.
     auto surface_part = [&](int64_t pid, const std::string& context) {
       const int32_t p = fe_part(pid);

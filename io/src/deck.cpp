@@ -11,6 +11,7 @@
 #include "coupling_keywords.hpp"
 #include "demfem/io/keyword_reader.hpp"
 #include "fem_keywords.hpp"
+#include "source_keywords.hpp"
 
 namespace demfem::io {
 namespace {
@@ -82,7 +83,8 @@ struct BodyLoadCard {
 
 class DeckBuilder : public KeywordSink {
  public:
-  explicit DeckBuilder(std::string file) : file_(file), fem_(file), couplings_(std::move(file)) {}
+  explicit DeckBuilder(std::string file)
+      : file_(file), fem_(file), couplings_(file), sources_(std::move(file)) {}
 
   Deck build(std::istream& in) {
     read_keywords(in, *this);
@@ -148,6 +150,7 @@ class DeckBuilder : public KeywordSink {
     if (k == "DEMFEM_DE_MODEL") return de_model(b);
     if (FemKeywords::reads(k)) return fem_.block(b);
     if (CouplingKeywords::reads(k)) return couplings_.block(b);
+    if (SourceKeywords::reads(k)) return sources_.block(b);
     unknown_.push_back("*" + k + " (line " + std::to_string(b.line) + ")");
   }
 
@@ -507,6 +510,9 @@ class DeckBuilder : public KeywordSink {
                                  node_sets_, fem_.part_sets(), deck_.fem};
     deck_.couplings = couplings_.build(couplings, deck_.warnings);
     if (!deck_.couplings.empty() && deck_.fem.curves.empty()) deck_.fem.curves = model.curves;
+    // Injected spheres are numbered above every *NODE.
+    for (const NodeCard& nc : nodes_) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
+    sources_.build(model);
     std::vector<NodeCard>().swap(nodes_);
     std::vector<VelocityCard>().swap(velocity_cards_);
     for (WallCard& wc : wall_cards_) {
@@ -541,6 +547,7 @@ class DeckBuilder : public KeywordSink {
   std::vector<std::string> unknown_;
   FemKeywords fem_;             // the FE keywords, resolved into deck_.fem by finish()
   CouplingKeywords couplings_;  // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
+  SourceKeywords sources_;      // injections and the active region, resolved into deck_.model
 };
 
 }  // namespace

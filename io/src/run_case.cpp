@@ -175,6 +175,9 @@ Summary run_world(World& world_, const RunOptions& opt) {
   sum.particles = static_cast<int64_t>(sim->size());
   sum.contacts = sim->contacts();
   sum.removed = sim->removed();
+  sum.injected = sim->injected();
+  sum.injected_mass = sim->injected_mass();
+  sum.removed_mass = sim->removed_mass();
   return finish(opt.out_dir, sum);
 }
 

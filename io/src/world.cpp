@@ -17,6 +17,13 @@ struct World::Output {
   std::unique_ptr<RcforcWriter> rcforc;
 };
 
+std::vector<int32_t> sphere_parts(size_t parts, int32_t part) {
+  std::vector<int32_t> out;
+  for (size_t k = 0; k < parts; ++k)
+    if (part < 0 || static_cast<int32_t>(k) == part) out.push_back(static_cast<int32_t>(k));
+  return out;
+}
+
 std::vector<int64_t> sphere_ids(const Particles& p, int32_t part) {
   std::vector<int64_t> ids;
   for (size_t i = 0; i < p.size(); ++i)
@@ -30,8 +37,8 @@ namespace {
 // The host surfaces become parts of the FE model: *MAT_NULL segments on
 // nodes fixed in every dof (the host places them), numbered above every id
 // the deck uses.
-void add_host_parts(fem::Model& fm, const Particles& spheres, std::vector<HostSurfaceSpec>& hosts,
-                    std::vector<uint32_t>& first_node) {
+void add_host_parts(fem::Model& fm, const Particles& spheres, size_t sphere_part_count,
+                    std::vector<HostSurfaceSpec>& hosts, std::vector<uint32_t>& first_node) {
   int64_t node_id = 0, material_id = 0, part_id = 0, element_id = 0;
   for (int64_t id : fm.node_id) node_id = std::max(node_id, id);
   for (int64_t id : spheres.id) node_id = std::max(node_id, id);
@@ -63,6 +70,7 @@ void add_host_parts(fem::Model& fm, const Particles& spheres, std::vector<HostSu
                    h.thickness);
     h.coupling.surface_parts = {pi};
     h.coupling.spheres = sphere_ids(spheres, h.sphere_part);
+    h.coupling.sphere_parts = sphere_parts(sphere_part_count, h.sphere_part);  // injected spheres too
   }
 }
 
@@ -75,10 +83,11 @@ World::World(Deck deck, std::vector<HostSurfaceSpec> hosts, std::vector<Coupling
   const bool spheres = deck.particles.size() > 0;
   for (CouplingSpec& c : coupling_specs) {
     c.coupling.spheres = sphere_ids(deck.particles, c.sphere_part);
+    c.coupling.sphere_parts = sphere_parts(deck.model.parts.size(), c.sphere_part);
     deck.couplings.push_back(std::move(c.coupling));
   }
   std::vector<uint32_t> first_node;
-  add_host_parts(deck.fem, deck.particles, hosts, first_node);
+  add_host_parts(deck.fem, deck.particles, deck.model.parts.size(), hosts, first_node);
   const size_t deck_couplings = deck.couplings.size();
   for (HostSurfaceSpec& h : hosts) deck.couplings.push_back(std::move(h.coupling));
 

@@ -12,13 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "support/deck_text.hpp"  // contains()
+
 namespace demfem::test {
 
 namespace fs = std::filesystem;
-
-inline bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p);

@@ -67,6 +67,33 @@ struct Domain {
   double length(int k) const { return hi[k] - lo[k]; }
 };
 
+// *DEFINE_DE_INJECTION: new spheres of a part enter through a rectangle
+// (centre XC, YC, ZC; sides XL along x, YL along y; in the global axes, CID 0)
+// at the mass flow rate RMASS, with radii in [RMIN, RMAX] and the velocity
+// VX, VY, VZ, from TBEG to TEND.
+struct Injection {
+  enum class Radii : int { Uniform = 0, Gaussian = 1 };  // IFUNC
+  int32_t part = -1;                                     // index into Model::parts
+  int64_t node_set = 0;  // SID: the node set the new spheres belong to (0: none)
+  Vec3 centre;
+  double length_x = 0.0, length_y = 0.0;
+  double mass_rate = 0.0;
+  double r_min = 0.0, r_max = 0.0;
+  Vec3 velocity;
+  double t_begin = 0.0, t_end = 1e20;
+  // Uniform: r uniform in [RMIN, RMAX]; Gaussian: mean (RMIN + RMAX) / 2,
+  // standard deviation (RMAX - RMIN) / 6, truncated to [RMIN, RMAX].
+  Radii radii = Radii::Uniform;
+  uint64_t seed = 1;  // of the injection's own random stream (a demfem field)
+};
+
+// *DEFINE_DE_ACTIVE_REGION of TYPE 1 (a *DEFINE_BOX, widened by the margins
+// XM, YM, ZM): spheres that leave it are deleted and counted.
+struct ActiveRegion {
+  bool active = false;
+  Vec3 lo, hi;
+};
+
 struct TimeControl {
   double end_time = 0.0;  // ENDTIM
   double dtinit = 0.0;    // >0: fixed step
@@ -86,6 +113,11 @@ struct Model {
   std::vector<PlanarWall> walls;
   DeControl de;
   Domain domain;
+  std::vector<Injection> injections;
+  ActiveRegion active_region;
+  // Ids of injected spheres start here (0: after the largest sphere id), so a
+  // deck can keep them above every *NODE id.
+  int64_t first_injected_id = 0;
   TimeControl time;
   OutputControl output;
   // Verlet skin as a fraction of the smallest sphere diameter (0.1 as LAMMPS'

@@ -15,6 +15,7 @@
 
 #include "demfem/base/status.hpp"
 #include "demfem/core/forces.hpp"
+#include "demfem/core/injector.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/neighbour_list.hpp"
 #include "demfem/core/particles.hpp"
@@ -77,7 +78,12 @@ class Simulation {
   int64_t contacts() const { return last_.contacts; }
   int64_t wall_contact_count() const { return last_wall_.contacts; }
   int64_t bridges() const { return last_.bridges; }
-  int64_t removed() const { return removed_; }
+  int64_t removed() const { return removed_; }  // left the domain or the active region
+  double removed_mass() const { return removed_mass_; }
+  // Spheres the injections (*DEFINE_DE_INJECTION) have put in, and their mass.
+  int64_t injected() const;
+  double injected_mass() const;
+  const std::vector<Injector>& injectors() const { return injectors_; }
   int64_t rebuilds() const { return nl_.builds; }
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
@@ -90,6 +96,7 @@ class Simulation {
  private:
   void validate() const;
   void rebuild(bool force_sort);
+  bool inject();  // the injections' spheres of this step; true if any
   void compute_forces(bool energy);
   Status fail(Status s, std::string msg);
 
@@ -103,6 +110,9 @@ class Simulation {
   int64_t steps_ = 0;
   int64_t last_sort_step_ = 0;
   int64_t removed_ = 0;
+  double removed_mass_ = 0.0;
+  std::vector<Injector> injectors_;
+  int64_t next_id_ = 1;  // of the next injected sphere
   ForceStats last_, last_wall_;
   // Verlet-skin check without storing positions: the sum over steps of
   // dt * max|v| bounds how far any sphere moved since the last build.

@@ -96,6 +96,7 @@ class DeSurfaceCoupling {
                             HistoryIt h0, HistoryIt h1) const;
   void search(const Particles& p, const fem::Structure& fem);
   void refresh_coupled(const Particles& p);
+  bool coupled(const Particles& p, size_t i) const;  // by its part or its id
 
   CouplingDefinition def_;
   std::unique_ptr<BroadPhase> broad_;

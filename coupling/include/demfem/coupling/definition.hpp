@@ -26,7 +26,10 @@ struct CouplingDefinition {
   double death = 1e20;  // DT
 
   // Resolved by the deck reader.
-  std::vector<int64_t> spheres;        // node ids of the coupled spheres, ascending (empty: none)
+  std::vector<int64_t> spheres;  // node ids of the coupled spheres, ascending (empty: none)
+  // Parts whose spheres are all coupled, those injected later included
+  // (indices into the DEM model's parts, ascending; DESTYP 2 and 3).
+  std::vector<int32_t> sphere_parts;
   std::vector<int32_t> surface_parts;  // indices into fem::Model::parts
 };
 

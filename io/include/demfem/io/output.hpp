@@ -15,7 +15,8 @@ namespace demfem::io {
 // glstat.csv: time,step,dt,particles,contacts,kinetic_energy,rotational_energy,
 // then elastic_energy,wall_contacts,bridges,removed,rebuilds, then the FE
 // energies fe_internal_energy,fe_kinetic_energy,fe_external_work,
-// fe_hourglass_energy,fe_damping_energy (zero without FE parts).
+// fe_hourglass_energy,fe_damping_energy (zero without FE parts), then
+// injected,injected_mass,removed_mass (totals since the start).
 class GlstatWriter {
  public:
   explicit GlstatWriter(const std::string& path);  // throws Error(IoError)
@@ -103,6 +104,9 @@ struct Summary {
   int64_t fe_elements = 0;
   int64_t rigid_bodies = 0;
   int64_t couplings = 0;
+  int64_t injected = 0;  // spheres put in by *DEFINE_DE_INJECTION
+  double injected_mass = 0.0;
+  double removed_mass = 0.0;  // of the spheres that left the domain or the active region
 };
 
 void write_summary(const std::string& path, const Summary& s);  // throws Error(IoError)

@@ -40,8 +40,10 @@ struct CouplingSpec {
   coupling::CouplingDefinition coupling;
 };
 
-// The node ids of the spheres of a part (-1: all), ascending.
+// The node ids of the spheres of a part (-1: all), ascending; the part
+// indices the same selection names (for spheres injected later).
 std::vector<int64_t> sphere_ids(const Particles& p, int32_t part);
+std::vector<int32_t> sphere_parts(size_t parts, int32_t part);
 
 class World {
  public:
