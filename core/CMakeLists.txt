@@ -7,6 +7,7 @@ add_library(demfem_core
   src/time_step.cpp
   src/simulation.cpp
   src/injector.cpp
+  src/bonds.cpp
   src/spatial_sort.cpp
 )
 add_library(demfem::core ALIAS demfem_core)

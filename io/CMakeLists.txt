@@ -5,6 +5,7 @@ add_library(demfem_io
   src/fem_build.cpp
   src/coupling_keywords.cpp
   src/source_keywords.cpp
+  src/bond_keywords.cpp
   src/glstat.cpp
   src/rbforc.cpp
   src/rcforc.cpp

@@ -214,6 +214,10 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
                 const double ex = c.x - q.x, ey = c.y - q.y, ez = c.z - q.z;
                 const double cut = ri + c.r + reach;
                 if (ex * ex + ey * ey + ez * ez < cut * cut) {
+                  if (excluded && std::binary_search(excluded->begin(), excluded->end(),
+                                                     std::pair<int64_t, int64_t>(std::min(idi, ids[k]),
+                                                                                 std::max(idi, ids[k]))))
+                    continue;
                   new_partner.push_back(g.items[k]);
                   new_image.push_back(img);
                 }

@@ -25,6 +25,11 @@ Simulation::Simulation(Model model, Particles particles)
   cp_ = ContactParameters::from(model_);
   rotations_ = model_.de.rotations() || cp_.tangential;
   for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k);
+  if (!model_.bonds.empty()) {
+    bonds_.form(model_, p_);
+    nl_.excluded = &bonds_.intact_pairs();
+    rotations_ = true;  // bonds carry moments
+  }
   double rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
   for (double r : p_.radius) {
     rmin = std::min(rmin, r);
@@ -67,6 +72,8 @@ Simulation::Simulation(Model model, Particles particles)
     }
     dt_ = stable_time_step(model_, cp_, probe);
   }
+  if (!bonds_.empty() && model_.time.dtinit <= 0.0)
+    dt_ = std::min(dt_, model_.time.tssfac * bonds_.stable_time_step(p_));
   if (!(dt_ > 0.0) || !std::isfinite(dt_)) {
     if (p_.size() == 0 && model_.time.dtinit <= 0.0)
       dt_ = model_.time.end_time > 0 ? model_.time.end_time : 1.0;
@@ -193,6 +200,7 @@ void Simulation::rebuild(bool force_sort) {
     }
     last_sort_step_ = steps_;
   }
+  bonds_.remap(p_);
   nl_.build(p_, d, old_of_new);
   wc_.build(p_, model_.walls, nl_.skin, old_of_new, old_n);
   moved_bound_ = 0.0;
@@ -203,6 +211,10 @@ void Simulation::compute_forces(bool energy) {
   gravity_ = model_.body_acceleration(time_);
   last_ = pair_forces(cp_, p_, nl_, dt_, energy);
   last_wall_ = model_.walls.empty() ? ForceStats{} : wall_forces(cp_, model_.walls, p_, wc_, dt_, energy);
+  if (!bonds_.empty()) {
+    bonds_.add_forces(p_, dt_, energy);
+    if (energy) last_.elastic_energy += bonds_.stats().elastic_energy;
+  }
   if (energy) last_.elastic_energy += last_wall_.elastic_energy;
 }
 
@@ -270,7 +282,8 @@ Status Simulation::step(bool energy) {
       return fail(Status::OutOfMemory, std::string("injection failed: ") + e.what());
     }
   }
-  if (moved_bound_ > half_skin_ || outside || injected) {
+  // A bond that broke lets its pair into the list: the contact takes over.
+  if (moved_bound_ > half_skin_ || outside || injected || bonds_.changed()) {
     try {
       rebuild(false);
     } catch (const Error& e) {

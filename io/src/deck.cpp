@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "bond_keywords.hpp"
 #include "coupling_keywords.hpp"
 #include "demfem/io/keyword_reader.hpp"
 #include "fem_keywords.hpp"
@@ -84,7 +85,7 @@ struct BodyLoadCard {
 class DeckBuilder : public KeywordSink {
  public:
   explicit DeckBuilder(std::string file)
-      : file_(file), fem_(file), couplings_(file), sources_(std::move(file)) {}
+      : file_(file), fem_(file), couplings_(file), sources_(file), bonds_(std::move(file)) {}
 
   Deck build(std::istream& in) {
     read_keywords(in, *this);
@@ -151,6 +152,7 @@ class DeckBuilder : public KeywordSink {
     if (FemKeywords::reads(k)) return fem_.block(b);
     if (CouplingKeywords::reads(k)) return couplings_.block(b);
     if (SourceKeywords::reads(k)) return sources_.block(b);
+    if (BondKeywords::reads(k)) return bonds_.block(b);
     unknown_.push_back("*" + k + " (line " + std::to_string(b.line) + ")");
   }
 
@@ -513,6 +515,7 @@ class DeckBuilder : public KeywordSink {
     // Injected spheres are numbered above every *NODE.
     for (const NodeCard& nc : nodes_) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
     sources_.build(model);
+    bonds_.build(model, node_sets_, fem_.part_sets());
     std::vector<NodeCard>().swap(nodes_);
     std::vector<VelocityCard>().swap(velocity_cards_);
     for (WallCard& wc : wall_cards_) {
@@ -548,6 +551,7 @@ class DeckBuilder : public KeywordSink {
   FemKeywords fem_;             // the FE keywords, resolved into deck_.fem by finish()
   CouplingKeywords couplings_;  // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
   SourceKeywords sources_;      // injections and the active region, resolved into deck_.model
+  BondKeywords bonds_;          // *DEFINE_DE_BOND, resolved into deck_.model.bonds
 };
 
 }  // namespace

@@ -11,7 +11,8 @@ GlstatWriter::GlstatWriter(const std::string& path) : path_(path) {
   std::fputs(
       "time,step,dt,particles,contacts,kinetic_energy,rotational_energy,elastic_energy,"
       "wall_contacts,bridges,removed,rebuilds,fe_internal_energy,fe_kinetic_energy,fe_external_work,"
-      "fe_hourglass_energy,fe_damping_energy,injected,injected_mass,removed_mass\n",
+      "fe_hourglass_energy,fe_damping_energy,injected,injected_mass,removed_mass,bonds,broken_bonds,"
+      "bond_released_energy\n",
       file_);
 }
 
@@ -22,15 +23,16 @@ GlstatWriter::~GlstatWriter() {
 void GlstatWriter::write(const Simulation& sim, const fem::Structure* fem) {
   const Energies e = sim.energies();
   const fem::FemEnergies fe = fem ? fem->energies() : fem::FemEnergies{};
-  std::fprintf(
-      file_,
-      "%.9e,%lld,%.9e,%zu,%lld,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%.9e,%.9e\n",
-      sim.time(), static_cast<long long>(sim.steps()), sim.dt(), sim.size(),
-      static_cast<long long>(sim.contacts()), e.kinetic, e.rotational, e.elastic,
-      static_cast<long long>(sim.wall_contact_count()), static_cast<long long>(sim.bridges()),
-      static_cast<long long>(sim.removed()), static_cast<long long>(sim.rebuilds()), fe.internal, fe.kinetic,
-      fe.external, fe.hourglass, fe.damping, static_cast<long long>(sim.injected()), sim.injected_mass(),
-      sim.removed_mass());
+  std::fprintf(file_,
+               "%.9e,%lld,%.9e,%zu,%lld,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%."
+               "9e,%.9e,%lld,%lld,%.9e\n",
+               sim.time(), static_cast<long long>(sim.steps()), sim.dt(), sim.size(),
+               static_cast<long long>(sim.contacts()), e.kinetic, e.rotational, e.elastic,
+               static_cast<long long>(sim.wall_contact_count()), static_cast<long long>(sim.bridges()),
+               static_cast<long long>(sim.removed()), static_cast<long long>(sim.rebuilds()), fe.internal,
+               fe.kinetic, fe.external, fe.hourglass, fe.damping, static_cast<long long>(sim.injected()),
+               sim.injected_mass(), sim.removed_mass(), static_cast<long long>(sim.bonds().stats().intact),
+               static_cast<long long>(sim.bonds().stats().broken), sim.bonds().stats().released_energy);
   if (std::fflush(file_) != 0) throw Error(Status::IoError, path_ + ": write failed");
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -121,10 +122,14 @@ TEST(DeckSources, ARunReportsInjectedAndRemovedTotals) {
   EXPECT_EQ(json_value(json, "injected"), std::to_string(s.injected));
   const std::vector<std::string> rows = split(slurp(dir / "glstat.csv"), '\n');
   const std::vector<std::string> head = split(rows.front(), ',');
-  ASSERT_GE(head.size(), 3u);
-  EXPECT_EQ(head[head.size() - 3], "injected");
-  EXPECT_EQ(head[head.size() - 2], "injected_mass");
-  EXPECT_EQ(head.back(), "removed_mass");
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(column("injected_mass"), head.size());
+  ASSERT_LT(column("removed_mass"), head.size());
+  const std::vector<std::string> last = split(rows.back(), ',');
+  EXPECT_NEAR(std::stod(last.at(column("injected_mass"))), s.injected_mass, 1e-9 * s.injected_mass);  // %.9e
+  EXPECT_EQ(std::stoll(last.at(column("injected"))), s.injected);
   std::filesystem::remove_all(dir);
 }
 

@@ -94,6 +94,24 @@ struct ActiveRegion {
   Vec3 lo, hi;
 };
 
+// *DEFINE_DE_BOND: parallel bonds (Potyondy & Cundall 2004) formed at the
+// start between neighbouring spheres of the set whose gap is below MAXGAP.
+// Each is a cylinder of cement of radius SFA min(r1, r2) between the two
+// spheres that carries normal and shear force, bending and twisting moment,
+// and breaks when its normal or shear stress reaches PBN_S or PBS_S.
+struct BondDefinition {
+  std::vector<int32_t> parts;  // the spheres of these parts (indices into Model::parts), or
+  std::vector<int64_t> nodes;  // of these node ids (sorted); both empty: none
+  double pbn = 0.0;            // parallel-bond modulus E_b: normal stiffness per area E_b / (r1 + r2)
+  double pbs = 0.0;            // shear / normal stiffness ratio
+  double pbn_s = 0.0;          // tensile strength (0: unbreakable in tension)
+  double pbs_s = 0.0;          // shear strength (0: unbreakable in shear)
+  double sfa = 1.0;            // bond radius / the smaller sphere radius
+  double alpha = 0.0;          // damping of the bond's motion, fraction of critical
+  double bendsf = 1.0;         // weight of bending and twisting in the stresses (0: none)
+  double maxgap = 1e-4;        // > 0: times min(r1, r2); < 0: |MAXGAP| absolute
+};
+
 struct TimeControl {
   double end_time = 0.0;  // ENDTIM
   double dtinit = 0.0;    // >0: fixed step
@@ -114,6 +132,7 @@ struct Model {
   DeControl de;
   Domain domain;
   std::vector<Injection> injections;
+  std::vector<BondDefinition> bonds;
   ActiveRegion active_region;
   // Ids of injected spheres start here (0: after the largest sphere id), so a
   // deck can keep them above every *NODE id.

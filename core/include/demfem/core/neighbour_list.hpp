@@ -17,6 +17,7 @@
 // History is keyed by the pair of ids: after a rebuild (and a reordering of
 // the spheres) each new pair takes the history of the same pair in the old list.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "demfem/base/vec3.hpp"
@@ -46,6 +47,9 @@ class NeighbourList {
   std::vector<double> twist;        // [pairs] twist angle (if twisting)
   Vec3 shift[27];                   // periodic image shifts
 
+  // Pairs left out of the list: (smaller id, larger id), sorted (the intact
+  // bonds, whose spheres have no contact). nullptr: none.
+  const std::vector<std::pair<int64_t, int64_t>>* excluded = nullptr;
   // Interaction range added to r_i + r_j (capillary rupture distance).
   double extra_range = 0.0;
   double skin = 0.0;

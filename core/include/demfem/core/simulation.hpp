@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "demfem/base/status.hpp"
+#include "demfem/core/bonds.hpp"
 #include "demfem/core/forces.hpp"
 #include "demfem/core/injector.hpp"
 #include "demfem/core/model.hpp"
@@ -84,6 +85,8 @@ class Simulation {
   int64_t injected() const;
   double injected_mass() const;
   const std::vector<Injector>& injectors() const { return injectors_; }
+  // The parallel bonds (*DEFINE_DE_BOND) and their counts.
+  const Bonds& bonds() const { return bonds_; }
   int64_t rebuilds() const { return nl_.builds; }
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
@@ -112,6 +115,7 @@ class Simulation {
   int64_t removed_ = 0;
   double removed_mass_ = 0.0;
   std::vector<Injector> injectors_;
+  Bonds bonds_;
   int64_t next_id_ = 1;  // of the next injected sphere
   ForceStats last_, last_wall_;
   // Verlet-skin check without storing positions: the sum over steps of

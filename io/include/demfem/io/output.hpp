@@ -16,7 +16,9 @@ namespace demfem::io {
 // then elastic_energy,wall_contacts,bridges,removed,rebuilds, then the FE
 // energies fe_internal_energy,fe_kinetic_energy,fe_external_work,
 // fe_hourglass_energy,fe_damping_energy (zero without FE parts), then
-// injected,injected_mass,removed_mass (totals since the start).
+// injected,injected_mass,removed_mass (totals since the start), then
+// bonds,broken_bonds,bond_released_energy (intact now; broken and the energy
+// they held, since the start).
 class GlstatWriter {
  public:
   explicit GlstatWriter(const std::string& path);  // throws Error(IoError)

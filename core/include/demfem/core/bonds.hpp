@@ -1,0 +1,97 @@
+#pragma once
+// Parallel bonds (Potyondy & Cundall 2004, seed 003; LS-DYNA's
+// *DEFINE_DE_BOND): a cylinder of cement of radius R = SFA min(r1, r2)
+// between two spheres, of area A = pi R^2, second moment I = pi R^4 / 4 and
+// polar moment J = pi R^4 / 2, with normal stiffness per area kn = E_b /
+// (r1 + r2) and shear stiffness per area ks = PBS kn. It carries
+//   normal force   Fn = kn A (d - d0)            (total: d0 the length at formation)
+//   shear force    dFs = -ks A dUs               (incremental, turned with the bond)
+//   twisting       dMn = -ks J dtheta_n
+//   bending        dMs = -kn I dtheta_s
+// and breaks for good when sigma = Fn / A + BENDSF |Ms| R / I reaches PBN_S
+// or tau = |Fs| / A + BENDSF |Mn| R / J reaches PBS_S; the energy its springs
+// held is then released. While a bond holds, its two spheres have no contact
+// (the neighbour list leaves the pair out); once it breaks, the ordinary
+// contact takes over.
+//
+// Bonds are kept by the ids of their spheres and find their local indices
+// again after every rebuild (a re-sort or a removal). The per-bond arrays
+// are walked in order each step; nothing is allocated there.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "demfem/core/model.hpp"
+#include "demfem/core/particles.hpp"
+
+namespace demfem {
+
+struct BondStats {
+  int64_t intact = 0;
+  int64_t broken = 0;            // since the start
+  double released_energy = 0.0;  // held by the bonds when they broke, since the start
+  double elastic_energy = 0.0;   // held by the intact bonds (from the last energy step)
+};
+
+class Bonds {
+ public:
+  // Forms the bonds of every definition between spheres within MAXGAP of
+  // each other (a search of its own, whatever the Verlet skin). Throws
+  // demfem::Error (InvalidInput) naming the definition on bad values.
+  void form(const Model& model, const Particles& p);
+
+  size_t size() const { return id_a_.size(); }
+  bool empty() const { return id_a_.empty(); }
+
+  // The (smaller id, larger id) pairs of the intact bonds, sorted: the pairs
+  // the neighbour list leaves out.
+  const std::vector<std::pair<int64_t, int64_t>>& intact_pairs() const { return intact_pairs_; }
+  // True when a bond broke since the last call to remap (the neighbour list
+  // must take the pair in).
+  bool changed() const { return changed_; }
+
+  // After the spheres were reordered or removed: the local indices from the
+  // ids; a bond that lost a sphere is dropped (counted neither broken nor intact).
+  void remap(const Particles& p);
+
+  // Adds the bonds' forces and moments to p.f and p.t, from the motion over
+  // the last drift (x at t, v and w at t - dt/2). Breaks bonds past their
+  // strength. With `energy`, also sums the intact bonds' elastic energy.
+  void add_forces(Particles& p, double dt, bool energy);
+
+  // The largest step at which the stiffest bond is resolved (before TSSFAC).
+  double stable_time_step(const Particles& p) const;
+
+  const BondStats& stats() const { return stats_; }
+
+  // Per bond, for output: the spheres' ids, intact or not, and the normal
+  // and shear stress (sigma, tau above).
+  const std::vector<int64_t>& id_a() const { return id_a_; }
+  const std::vector<int64_t>& id_b() const { return id_b_; }
+  const std::vector<uint8_t>& broken() const { return broken_; }
+  const std::vector<double>& sigma() const { return sigma_; }
+  const std::vector<double>& tau() const { return tau_; }
+
+ private:
+  void rebuild_intact_pairs();
+  double held_energy(size_t k) const;
+
+  // [bonds] ids (id_a < id_b) and local indices of the two spheres.
+  std::vector<int64_t> id_a_, id_b_;
+  std::vector<uint32_t> a_, b_;
+  // [bonds] constants: radius, area, moments, stiffness per area, length at
+  // formation, strengths, damping, bending weight.
+  std::vector<double> radius_, area_, inertia_, polar_, kn_, ks_, d0_;
+  std::vector<double> strength_n_, strength_s_, alpha_, bendsf_;
+  // [bonds] state: the forces and moments on sphere b (a gets the opposite),
+  // whether broken, the last stresses.
+  std::vector<double> fn_, mn_;
+  std::vector<Vec3> fs_, ms_;
+  std::vector<uint8_t> broken_;
+  std::vector<double> sigma_, tau_;
+  std::vector<std::pair<int64_t, int64_t>> intact_pairs_;
+  bool changed_ = false;
+  BondStats stats_;
+};
+
+}  // namespace demfem
