@@ -123,6 +123,37 @@ void write_structure(hid_t state, const fem::Structure& fem) {
   H5Gclose(shells);
 }
 
+// bonds/: the bonds whose spheres are still there, as pairs of rows of
+// this state's spheres (the XDMF draws them as lines).
+size_t write_bonds(hid_t state, const Bonds& bonds) {
+  std::vector<int64_t> topology, id, broken;
+  std::vector<double> sigma, tau;
+  for (size_t k = 0; k < bonds.size(); ++k) {
+    if (bonds.broken()[k] == 2) continue;
+    topology.push_back(bonds.a()[k]);
+    topology.push_back(bonds.b()[k]);
+    id.push_back(bonds.id_a()[k]);
+    id.push_back(bonds.id_b()[k]);
+    broken.push_back(bonds.broken()[k]);
+    sigma.push_back(bonds.sigma()[k]);
+    tau.push_back(bonds.tau()[k]);
+  }
+  const size_t m = broken.size();
+  const hid_t g = create_group(state, "bonds");
+  try {
+    write_dataset(g, "topology", H5T_NATIVE_INT64, topology.data(), m, 2);
+    write_dataset(g, "spheres", H5T_NATIVE_INT64, id.data(), m, 2);
+    write_dataset(g, "broken", H5T_NATIVE_INT64, broken.data(), m, 1);
+    write_dataset(g, "sigma", H5T_NATIVE_DOUBLE, sigma.data(), m, 1);
+    write_dataset(g, "tau", H5T_NATIVE_DOUBLE, tau.data(), m, 1);
+  } catch (...) {
+    H5Gclose(g);
+    throw;
+  }
+  H5Gclose(g);
+  return m;
+}
+
 }  // namespace
 
 StatesWriter::StatesWriter(const std::string& dir) : dir_(dir) {
@@ -163,6 +194,7 @@ void StatesWriter::write(const Simulation& sim, const fem::Structure* fem) {
     write_dataset(g, "force", H5T_NATIVE_DOUBLE, p.f.data(), n, 3);
     write_dataset(g, "radius", H5T_NATIVE_DOUBLE, p.radius.data(), n, 1);
     if (fem && fem->nodes() > 0) write_structure(g, *fem);
+    bonds_.push_back(sim.bonds().empty() ? 0 : write_bonds(g, sim.bonds()));
   } catch (...) {
     H5Gclose(g);
     throw;
@@ -209,13 +241,14 @@ void StatesWriter::close() {
       item(a.field, rows, a.cols, a.type);
       x << "    </Attribute>\n";
     };
-    const bool with_fe = fn > 0;
-    if (with_fe)
+    const size_t nb = bonds_[k];
+    const bool with_fe = fn > 0, collection = with_fe || nb > 0;
+    if (collection)
       x << "   <Grid Name=\"state" << state_name(k)
         << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
         << "    <Time Value=\"" << tbuf << "\"/>\n";
-    if (n > 0 || !with_fe) {
-      x << "   <Grid Name=\"" << (with_fe ? "particles" : "state" + state_name(k))
+    if (n > 0 || !collection) {
+      x << "   <Grid Name=\"" << (collection ? "particles" : "state" + state_name(k))
         << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << tbuf << "\"/>\n"
         << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
@@ -246,8 +279,24 @@ void StatesWriter::close() {
             Attr{"stress", "shells/stress", 6, "Float", "Cell"},
             Attr{"strain", "shells/strain", 6, "Float", "Cell"}})
         attribute(a, fe);
-      x << "   </Grid>\n   </Grid>\n";
+      x << "   </Grid>\n";
     }
+    if (nb > 0) {
+      x << "   <Grid Name=\"bonds\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << tbuf << "\"/>\n"
+        << "    <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << nb
+        << "\" NodesPerElement=\"2\">\n";
+      item("bonds/topology", nb, 2, "Int");
+      x << "    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n";
+      item("position", n, 3, "Float");
+      x << "    </Geometry>\n";
+      for (const Attr& a :
+           {Attr{"broken", "bonds/broken", 1, "Int", "Cell"},
+            Attr{"sigma", "bonds/sigma", 1, "Float", "Cell"}, Attr{"tau", "bonds/tau", 1, "Float", "Cell"}})
+        attribute(a, nb);
+      x << "   </Grid>\n";
+    }
+    if (collection) x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   if (!x) throw Error(Status::IoError, path + ": write failed");

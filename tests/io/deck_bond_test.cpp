@@ -1,7 +1,7 @@
 // Checks *DEFINE_DE_BOND (io/src/bond_keywords.cpp): the fields land in
 // Model::bonds with LS-DYNA's defaults, the set it names is resolved, the
 // errors name file, line, keyword and field; and a bonded deck runs with the
-// bond counts in glstat.csv.
+// bond counts in glstat.csv and the bonds in states.h5 and states.xdmf.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -112,6 +112,24 @@ TEST(DeckBond, ARunCountsTheBondsInGlstat) {
   EXPECT_EQ(last.at(bonds), "1");
   EXPECT_EQ(last.at(broken), "0");
   EXPECT_EQ(s.contacts, 0);  // the bonded pair has no contact
+  // The bond in states.h5, drawn as a line between the spheres' rows.
+  const hid_t file = H5Fopen((dir / "states.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const Dataset topo = shape(file, "states/000000/bonds/topology");
+  EXPECT_EQ(topo.rank, 2);
+  EXPECT_EQ(topo.dims[0], 1u);
+  EXPECT_EQ(topo.dims[1], 2u);
+  const std::vector<int64_t> rows_ab =
+      read_all<int64_t>(file, "states/000000/bonds/topology", H5T_NATIVE_INT64, 2);
+  const std::vector<int64_t> ids = read_all<int64_t>(file, "states/000000/id", H5T_NATIVE_INT64, 2);
+  const std::vector<int64_t> pair =
+      read_all<int64_t>(file, "states/000000/bonds/spheres", H5T_NATIVE_INT64, 2);
+  EXPECT_EQ(ids.at(static_cast<size_t>(rows_ab.at(0))), pair.at(0));
+  EXPECT_EQ(ids.at(static_cast<size_t>(rows_ab.at(1))), pair.at(1));
+  H5Fclose(file);
+  const std::string xdmf = slurp(dir / "states.xdmf");
+  EXPECT_TRUE(contains(xdmf, "TopologyType=\"Polyline\"")) << xdmf;
+  EXPECT_TRUE(contains(xdmf, "bonds/sigma"));
   std::filesystem::remove_all(dir);
 }
 

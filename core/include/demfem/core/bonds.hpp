@@ -64,8 +64,11 @@ class Bonds {
 
   const BondStats& stats() const { return stats_; }
 
-  // Per bond, for output: the spheres' ids, intact or not, and the normal
-  // and shear stress (sigma, tau above).
+  // Per bond, for output: the spheres' local indices and ids, 0 while
+  // intact (1 broken, 2 gone with a sphere), the normal and shear stress
+  // (sigma, tau above) of the last step.
+  const std::vector<uint32_t>& a() const { return a_; }  // local indices (max: the sphere is gone)
+  const std::vector<uint32_t>& b() const { return b_; }
   const std::vector<int64_t>& id_a() const { return id_a_; }
   const std::vector<int64_t>& id_b() const { return id_b_; }
   const std::vector<uint8_t>& broken() const { return broken_; }

@@ -71,7 +71,10 @@ class RcforcWriter {
 // shells/ (id, part, connectivity: M x 4 node ids with N3 = N4 for triangles,
 // topology: the same as 0-based rows of nodes/, stress and strain: M x 6 in
 // global axes xx, yy, zz, xy, yz, zx). states.xdmf indexes them as a
-// temporal collection of a point cloud (spheres) beside a quad mesh.
+// temporal collection of a point cloud (spheres) beside a quad mesh. With
+// bonds, bonds/ holds topology (M x 2 rows of this state's spheres), spheres
+// (M x 2 ids), broken (0 intact, 1 broken), sigma and tau (M); the XDMF
+// draws them as lines between the spheres.
 class StatesWriter {
  public:
   explicit StatesWriter(const std::string& dir);  // throws Error(IoError)
@@ -87,7 +90,7 @@ class StatesWriter {
   int64_t file_ = -1;  // hid_t
   std::vector<double> times_;
   std::vector<size_t> sizes_;
-  std::vector<size_t> fe_nodes_, fe_elements_;
+  std::vector<size_t> fe_nodes_, fe_elements_, bonds_;
 };
 
 struct Summary {
