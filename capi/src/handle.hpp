@@ -49,7 +49,9 @@ enum class Kind : uint64_t {
   Curve = 4,
   FePart = 5,
   Coupling = 6,
-  HostSurface = 7
+  HostSurface = 7,
+  Injection = 8,
+  Bond = 9,
 };
 
 inline demfem_id make_id(const Handle* w, Kind k, size_t index) {

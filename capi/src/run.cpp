@@ -165,6 +165,12 @@ demfem_status demfem_world_stats(const demfem_world* c_world, demfem_stats* stat
     s.fe_internal_energy = fe.internal;
     s.fe_kinetic_energy = fe.kinetic;
     s.fe_external_work = fe.external;
+    s.injected = dem.injected();
+    s.bonds = dem.bonds().stats().intact;
+    s.broken_bonds = dem.bonds().stats().broken;
+    s.injected_mass = dem.injected_mass();
+    s.removed_mass = dem.removed_mass();
+    s.bond_released_energy = dem.bonds().stats().released_energy;
     std::memcpy(stats, &s, static_cast<size_t>(stats->size));
   });
 }

@@ -234,6 +234,54 @@ DEMFEM_API demfem_status demfem_wall_add(demfem_world* world, const demfem_wall_
 DEMFEM_API demfem_status demfem_curve_add(demfem_world* world, int64_t count, const double* abscissa,
                                           const double* ordinate, demfem_id* curve);
 
+/* *DEFINE_DE_INJECTION: spheres of a part enter through a rectangle in the
+ * global x-y plane at a mass flow rate (docs/keywords.md). */
+#define DEMFEM_RADII_UNIFORM 0  /* uniform in [r_min, r_max] */
+#define DEMFEM_RADII_GAUSSIAN 1 /* mean (r_min + r_max) / 2, deviation (r_max - r_min) / 6, truncated */
+typedef struct demfem_injection_def {
+  int64_t size;
+  demfem_id part;
+  double centre[3];
+  double length_x, length_y; /* the rectangle's sides along x and y */
+  double mass_rate;
+  double r_min, r_max;
+  double velocity[3];
+  double t_begin, t_end; /* default 0, 1e20 */
+  int32_t radii;         /* DEMFEM_RADII_* */
+  int32_t reserved;
+  int64_t seed; /* of the injection's random stream (default 1) */
+} demfem_injection_def;
+DEMFEM_API demfem_status demfem_injection_def_init(demfem_injection_def* def, int64_t size);
+#define demfem_injection_def_default(def) demfem_injection_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_injection_add(demfem_world* world, const demfem_injection_def* def,
+                                              demfem_id* injection);
+
+/* *DEFINE_DE_ACTIVE_REGION: spheres leaving the box are deleted and counted. */
+typedef struct demfem_active_region_def {
+  int64_t size;
+  double lo[3], hi[3];
+} demfem_active_region_def;
+DEMFEM_API demfem_status demfem_active_region_def_init(demfem_active_region_def* def, int64_t size);
+#define demfem_active_region_def_default(def) demfem_active_region_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_active_region_set(demfem_world* world, const demfem_active_region_def* def);
+
+/* *DEFINE_DE_BOND: parallel bonds between neighbouring spheres (docs/keywords.md). */
+typedef struct demfem_bond_def {
+  int64_t size;
+  demfem_id spheres; /* a part of spheres; 0: every sphere */
+  double pbn;        /* bond modulus E_b */
+  double pbs;        /* shear / normal stiffness */
+  double pbn_s;      /* tensile strength (0: unbreakable) */
+  double pbs_s;      /* shear strength (0: unbreakable) */
+  double sfa;        /* bond radius / smaller sphere radius (default 1) */
+  double alpha;      /* damping, fraction of critical */
+  double bendsf;     /* weight of bending and twisting in the stresses (default 1) */
+  double maxgap;     /* > 0: times the smaller radius; < 0: absolute (default 1e-4) */
+} demfem_bond_def;
+DEMFEM_API demfem_status demfem_bond_def_init(demfem_bond_def* def, int64_t size);
+#define demfem_bond_def_default(def) demfem_bond_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_bond_add(demfem_world* world, const demfem_bond_def* def, demfem_id* bond);
+
 /* ---------------------------------------------------------------------------
  * FE structures by calls (shells, membranes, rigid parts)
  * ------------------------------------------------------------------------- */
@@ -376,6 +424,8 @@ typedef struct demfem_stats {
   int64_t particles, contacts, wall_contacts, surface_contacts, removed;
   double kinetic_energy, rotational_energy, elastic_energy; /* of the spheres */
   double fe_internal_energy, fe_kinetic_energy, fe_external_work;
+  int64_t injected, bonds, broken_bonds;
+  double injected_mass, removed_mass, bond_released_energy;
 } demfem_stats;
 /* stats->size must be set by the caller (sizeof(demfem_stats)): the library
  * fills only what that size holds. */
