@@ -200,6 +200,7 @@ void Simulation::rebuild(bool force_sort) {
     }
     last_sort_step_ = steps_;
   }
+  if (!old_of_new.empty()) ++layout_changes_;
   bonds_.remap(p_);
   nl_.build(p_, d, old_of_new);
   wc_.build(p_, model_.walls, nl_.skin, old_of_new, old_n);
@@ -310,6 +311,7 @@ bool Simulation::inject() {
     const size_t before = p_.size();
     if (inj.inject(model_, t, dt_, p_, next_id_) == 0) continue;
     any = true;
+    ++layout_changes_;
     for (size_t i = before; i < p_.size(); ++i) p_.v[i] -= (0.5 * dt_) * g;
   }
   return any;
@@ -342,6 +344,7 @@ Status Simulation::refresh() {
                   "node " + std::to_string(p_.id[i]) + ": the position or velocity written is not finite");
     p_.f[i] = p_.t[i] = {};
   }
+  ++layout_changes_;  // the spheres jumped: searches by displacement bounds start over
   try {
     rebuild(false);
   } catch (const Error& e) {

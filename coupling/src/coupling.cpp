@@ -284,9 +284,9 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   contacts_ = 0;
   if (t < def_.birth || t > def_.death || (seg_node_.empty() && shapes_.empty())) return Status::Ok;
   try {
-    if (dem.rebuilds() != seen_rebuilds_) {  // the DEM may have reordered or removed spheres
+    if (dem.layout_changes() != seen_layout_) {  // the DEM reordered, removed or added spheres
       refresh_coupled(p);
-      seen_rebuilds_ = dem.rebuilds();
+      seen_layout_ = dem.layout_changes();
       steps_since_search_ = def_.bsort;  // search again for the new order
     }
     // How far anything may have moved since the last search.

@@ -54,7 +54,7 @@ const Layout kSetList = {{"NID1", 10}, {"NID2", 10}, {"NID3", 10}, {"NID4", 10},
                          {"NID5", 10}, {"NID6", 10}, {"NID7", 10}, {"NID8", 10}};
 const Layout kDomain = {{"XMIN", 10}, {"XMAX", 10}, {"YMIN", 10}, {"YMAX", 10}, {"ZMIN", 10},
                         {"ZMAX", 10}, {"PX", 10},   {"PY", 10},   {"PZ", 10}};
-const Layout kDeModel = {{"MODEL", 10}, {"COR", 10}, {"FRICT", 10}};
+const Layout kDeModel = {{"MODEL", 10}, {"COR", 10}, {"FRICT", 10}, {"SKIN", 10}};
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -408,6 +408,9 @@ class DeckBuilder : public KeywordSink {
     de.frict = f.real(2, 0.0);
     if (!(de.cor > 0.0 && de.cor <= 1.0)) fail(w, "field COR must lie in (0, 1]");
     if (de.frict < 0.0) fail(w, "field FRICT must not be negative");
+    const double skin = f.real(3, 0.0);
+    if (skin < 0.0 || !std::isfinite(skin)) fail(w, "field SKIN must not be negative (0 or blank: 0.2)");
+    if (skin > 0.0) deck_.model.skin_fraction = skin;
   }
 
   int curve_index(int64_t lcid, const Where& w) const {

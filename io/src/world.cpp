@@ -80,7 +80,8 @@ World::World(Deck deck, std::vector<HostSurfaceSpec> hosts, std::vector<Coupling
              coupling::BroadPhaseKind broad_phase) {
   const double dtinit = deck.model.time.dtinit;
   end_time_ = deck.model.time.end_time;
-  const bool spheres = deck.particles.size() > 0;
+  // Spheres to come (from a source) limit the step as those there do.
+  const bool spheres = deck.particles.size() > 0 || !deck.model.injections.empty();
   for (CouplingSpec& c : coupling_specs) {
     c.coupling.spheres = sphere_ids(deck.particles, c.sphere_part);
     c.coupling.sphere_parts = sphere_parts(deck.model.parts.size(), c.sphere_part);

@@ -48,7 +48,7 @@ std::string full_deck() {
       "       0.2       0.1       0.4      0.05    -300.0       0.5         1        12",
       "0.072,0.01,20.0",
       "*DEMFEM_DE_MODEL",
-      "1,0.6,0.15",
+      "1,0.6,0.15,0.5",
       "*DEMFEM_DOMAIN",
       "-1.0,1.0,-2.0,2.0,0.0,3.0,1,0,1",
       "*DATABASE_GLSTAT",
@@ -136,6 +136,7 @@ TEST(Deck, DiscreteElementControlAndModel) {
   EXPECT_EQ(de.law, NormalLaw::Hertz);
   EXPECT_DOUBLE_EQ(de.cor, 0.6);
   EXPECT_DOUBLE_EQ(de.frict, 0.15);
+  EXPECT_DOUBLE_EQ(parse_deck(full_deck(), "full.k").model.skin_fraction, 0.5);
 }
 
 TEST(Deck, Domain) {

@@ -88,6 +88,10 @@ class Simulation {
   // The parallel bonds (*DEFINE_DE_BOND) and their counts.
   const Bonds& bonds() const { return bonds_; }
   int64_t rebuilds() const { return nl_.builds; }
+  // Counts the changes of the local order or of the set of spheres (a
+  // re-sort, a removal, an injection, positions written by a host): what
+  // invalidates anything kept by local index. Most rebuilds change neither.
+  int64_t layout_changes() const { return layout_changes_; }
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
 
@@ -113,6 +117,7 @@ class Simulation {
   int64_t steps_ = 0;
   int64_t last_sort_step_ = 0;
   int64_t removed_ = 0;
+  int64_t layout_changes_ = 0;
   double removed_mass_ = 0.0;
   std::vector<Injector> injectors_;
   Bonds bonds_;

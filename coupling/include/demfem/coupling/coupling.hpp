@@ -129,7 +129,7 @@ class DeSurfaceCoupling {
   double normk_ = 0.01, sheark_ = 2.0 / 7.0;
   // Coupled spheres by local index (refreshed when the DEM reorders them).
   std::vector<uint32_t> coupled_;  // local indices, ascending
-  int64_t seen_rebuilds_ = -1;
+  int64_t seen_layout_ = -1;
   // Broad phase state.
   Candidates cand_;  // by position in coupled_
   std::vector<Box> boxes_;
