@@ -74,5 +74,24 @@ TEST_F(RunCaseCoupling, HopperDischargesThroughItsOrifice) {
   EXPECT_LT(std::stod(split(rc.back(), ',')[4]), 0.0) << "the grains push the hopper down";
 }
 
+TEST_F(RunCaseCoupling, SiloOfTheHopperFlowExampleFillsFromItsSource) {
+  // examples/hopper_flow, its first 0.15 s: the source fills the closed
+  // silo (5 kg/s); the beads that landed push on the gate or the bottom and
+  // none has left (the sink is below the orifice).
+  Deck deck = read_deck(std::string(DEMFEM_SOURCE_DIR) + "/examples/hopper_flow/silo_D05.k");
+  deck.model.time.end_time = 0.15;
+  const Summary s = run_case(std::move(deck), {dir.string(), false, nullptr});
+  ASSERT_EQ(s.status, "ok") << s.message;
+  EXPECT_EQ(s.couplings, 2);
+  EXPECT_NEAR(s.injected_mass, 5.0 * 0.15, 0.02 * 5.0 * 0.15);
+  EXPECT_EQ(s.removed, 0);
+  double push = 0.0;
+  for (const std::string& row : split(slurp(dir / "rcforc.csv"), '\n')) {
+    const std::vector<std::string> f = split(row, ',');
+    if (f.size() == 5 && f[0] != "time" && std::stod(f[0]) > 0.149) push += std::stod(f[4]);
+  }
+  EXPECT_LT(push, 0.0) << "the landed beads push the silo down";
+}
+
 }  // namespace
 }  // namespace demfem::io
