@@ -10,31 +10,30 @@
  *   cc host_coupling.c $(pkg-config --cflags --libs demfem) -o host_coupling
  * Usage: host_coupling [output.csv]   (the curve also goes to stdout)
  */
+#include <demfem/demfem.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#include <demfem/demfem.h>
-
 /* Stops the program with the library's message on any failure. */
-#define CALL(world, call)                                                                      \
-  do {                                                                                         \
-    demfem_status status_ = (call);                                                            \
-    if (status_ != DEMFEM_STATUS_OK) {                                                         \
+#define CALL(world, call)                                                                          \
+  do {                                                                                             \
+    demfem_status status_ = (call);                                                                \
+    if (status_ != DEMFEM_STATUS_OK) {                                                             \
       fprintf(stderr, "host_coupling: %s failed: %s: %s\n", #call, demfem_status_message(status_), \
-              demfem_world_last_error(world));                                                 \
-      exit(1);                                                                                 \
-    }                                                                                          \
+              demfem_world_last_error(world));                                                     \
+      exit(1);                                                                                     \
+    }                                                                                              \
   } while (0)
 
 enum { NX = 10, NY = 10, NZ = 4, SPHERES = NX * NY * NZ, PLATE_N = 5, PLATE_NODES = PLATE_N * PLATE_N };
 
-static const double radius = 0.002;      /* m */
-static const double box = 0.044;         /* the bed's square box side, m */
-static const double plate_side = 0.036;  /* m */
-static const double plate_speed = 0.05;  /* m/s, downward */
-static const double settle_time = 0.15;  /* s: the bed comes to rest before the plate moves */
-static const double push_depth = 0.003;  /* m below first contact */
+static const double radius = 0.002;     /* m */
+static const double box = 0.044;        /* the bed's square box side, m */
+static const double plate_side = 0.036; /* m */
+static const double plate_speed = 0.05; /* m/s, downward */
+static const double settle_time = 0.15; /* s: the bed comes to rest before the plate moves */
+static const double push_depth = 0.003; /* m below first contact */
 
 /* A reproducible jitter so the bed is not a perfect lattice. */
 static double jitter(unsigned* state) {
@@ -93,8 +92,11 @@ int main(int argc, char** argv) {
   control.gravity[2] = -9.81;
   CALL(world, demfem_control_set(world, &control));
 
-  const double walls[5][6] = {{0, 0, 0, 0, 0, 1},   {0, 0, 0, 1, 0, 0},   {box, 0, 0, -1, 0, 0},
-                              {0, 0, 0, 0, 1, 0},   {0, box, 0, 0, -1, 0}};
+  const double walls[5][6] = {{0, 0, 0, 0, 0, 1},
+                              {0, 0, 0, 1, 0, 0},
+                              {box, 0, 0, -1, 0, 0},
+                              {0, 0, 0, 0, 1, 0},
+                              {0, box, 0, 0, -1, 0}};
   for (int k = 0; k < 5; ++k) {
     demfem_wall_def wd;
     demfem_wall_def_default(&wd);
@@ -147,8 +149,8 @@ int main(int argc, char** argv) {
   /* The bed settles with the plate held still above it. */
   CALL(world, demfem_world_step_to(world, settle_time, NULL));
 
-  printf("# demfem %s, %d spheres, host step %.3e s (demfem step %.3e s)\n", demfem_version(), SPHERES, host_dt,
-         dt);
+  printf("# demfem %s, %d spheres, host step %.3e s (demfem step %.3e s)\n", demfem_version(), SPHERES,
+         host_dt, dt);
   printf("# displacement_mm force_N substeps\n");
   if (csv) fprintf(csv, "displacement_m,force_N\n");
   double displacement = 0.0, force = 0.0, touch = -1.0;

@@ -54,15 +54,15 @@ extern "C" {
 
 typedef int32_t demfem_status;
 
-#define DEMFEM_STATUS_OK 0                     /* success */
-#define DEMFEM_STATUS_INVALID_INPUT 1          /* the model is invalid (a deck, or the whole model at initialize) */
-#define DEMFEM_STATUS_NON_FINITE_STATE 2       /* the run has blown up */
+#define DEMFEM_STATUS_OK 0               /* success */
+#define DEMFEM_STATUS_INVALID_INPUT 1    /* the model is invalid (a deck, or the whole model at initialize) */
+#define DEMFEM_STATUS_NON_FINITE_STATE 2 /* the run has blown up */
 #define DEMFEM_STATUS_TOO_SMALL_PERIODIC_BOX 3 /* periodic box smaller than the interaction range */
 #define DEMFEM_STATUS_IO_ERROR 4               /* a file could not be read or written */
 #define DEMFEM_STATUS_LOCKED 5                 /* called from a host callback during a step */
 #define DEMFEM_STATUS_OUT_OF_MEMORY 6          /* an allocation failed */
 #define DEMFEM_STATUS_INVERTED_ELEMENT 7       /* an FE element collapsed */
-#define DEMFEM_STATUS_INVALID_ARGUMENT 8       /* a call's argument: NULL, a wrong count, size or value, a NaN, a 0 id */
+#define DEMFEM_STATUS_INVALID_ARGUMENT 8       /* NULL, a wrong count, size or value, a NaN, a 0 id */
 #define DEMFEM_STATUS_WRONG_PHASE 9            /* building call while running, or the reverse */
 #define DEMFEM_STATUS_STALE_ID 10              /* id of another kind, world or a destroyed world */
 #define DEMFEM_STATUS_CALLBACK_FAILED 11       /* a host callback returned a failure */
@@ -138,7 +138,8 @@ typedef struct demfem_material_def {
 } demfem_material_def;
 DEMFEM_API demfem_status demfem_material_def_init(demfem_material_def* def, int64_t size);
 #define demfem_material_def_default(def) demfem_material_def_init((def), (int64_t)sizeof(*(def)))
-DEMFEM_API demfem_status demfem_material_add(demfem_world* world, const demfem_material_def* def, demfem_id* material);
+DEMFEM_API demfem_status demfem_material_add(demfem_world* world, const demfem_material_def* def,
+                                             demfem_id* material);
 
 /* The sphere part with keyword id PID (from a deck). */
 DEMFEM_API demfem_status demfem_part_find(const demfem_world* world, int64_t part_id, demfem_id* part);
@@ -205,7 +206,8 @@ DEMFEM_API demfem_status demfem_control_set(demfem_world* world, const demfem_co
 
 /* A body acceleration along one axis (0 x, 1 y, 2 z) of scale * curve(t)
  * (curve 0: constant 1), on spheres and FE nodes, added to the gravity. */
-DEMFEM_API demfem_status demfem_body_load_add(demfem_world* world, int32_t axis, demfem_id curve, double scale);
+DEMFEM_API demfem_status demfem_body_load_add(demfem_world* world, int32_t axis, demfem_id curve,
+                                              double scale);
 
 /* *DEMFEM_DOMAIN: the simulation box; spheres leaving a non-periodic side
  * are removed and counted. */
@@ -304,7 +306,8 @@ typedef struct demfem_fe_part_def {
 } demfem_fe_part_def;
 DEMFEM_API demfem_status demfem_fe_part_def_init(demfem_fe_part_def* def, int64_t size);
 #define demfem_fe_part_def_default(def) demfem_fe_part_def_init((def), (int64_t)sizeof(*(def)))
-DEMFEM_API demfem_status demfem_fe_part_add(demfem_world* world, const demfem_fe_part_def* def, demfem_id* part);
+DEMFEM_API demfem_status demfem_fe_part_add(demfem_world* world, const demfem_fe_part_def* def,
+                                            demfem_id* part);
 
 /* FE nodes: node_ids [count] (unique, positive), positions [3 count],
  * velocities [3 count] or NULL. */
@@ -320,8 +323,8 @@ DEMFEM_API demfem_status demfem_fe_spc_add(demfem_world* world, int64_t count, c
 
 /* *LOAD_NODE_POINT: on FE node node_id, along dof (1-3 force x, y, z;
  * 5-7 moment), scale * curve(t) (curve 0: constant 1). */
-DEMFEM_API demfem_status demfem_fe_load_add(demfem_world* world, int64_t node_id, int32_t dof, demfem_id curve,
-                                            double scale);
+DEMFEM_API demfem_status demfem_fe_load_add(demfem_world* world, int64_t node_id, int32_t dof,
+                                            demfem_id curve, double scale);
 
 #define DEMFEM_MOTION_VELOCITY 0     /* VAD 0 */
 #define DEMFEM_MOTION_ACCELERATION 1 /* VAD 1 */
@@ -330,12 +333,12 @@ DEMFEM_API demfem_status demfem_fe_load_add(demfem_world* world, int64_t node_id
 /* *BOUNDARY_PRESCRIBED_MOTION_NODE (node_id) or _RIGID (part, a rigid FE part). */
 typedef struct demfem_fe_motion_def {
   int64_t size;
-  int64_t node_id;  /* an FE node; 0: the rigid part below */
-  demfem_id part;   /* a DEMFEM_FE_RIGID part when node_id is 0 */
-  int32_t dof;      /* 1-3 translation x, y, z; 5-7 rotation */
-  int32_t vad;      /* DEMFEM_MOTION_* */
-  demfem_id curve;  /* 0: constant 1 */
-  double scale;     /* default 1 */
+  int64_t node_id; /* an FE node; 0: the rigid part below */
+  demfem_id part;  /* a DEMFEM_FE_RIGID part when node_id is 0 */
+  int32_t dof;     /* 1-3 translation x, y, z; 5-7 rotation */
+  int32_t vad;     /* DEMFEM_MOTION_* */
+  demfem_id curve; /* 0: constant 1 */
+  double scale;    /* default 1 */
   double birth, death;
 } demfem_fe_motion_def;
 DEMFEM_API demfem_status demfem_fe_motion_def_init(demfem_fe_motion_def* def, int64_t size);
@@ -375,18 +378,18 @@ DEMFEM_API demfem_status demfem_coupling_add(demfem_world* world, const demfem_c
 
 typedef struct demfem_host_surface_def {
   int64_t size;
-  demfem_id spheres;            /* a part of spheres; 0: every sphere */
-  int64_t node_count;           /* nodes of the surface */
-  const double* positions;      /* [3 node_count] at the start */
-  int64_t element_count;        /* segments */
-  int32_t nodes_per_element;    /* 3 (triangles) or 4 (quads) */
-  int32_t bsort;                /* most steps between two candidate searches (default 100) */
-  const int64_t* connectivity;  /* [nodes_per_element element_count], 0-based rows of positions */
-  double thickness;             /* the contact face lies thickness/2 off the mid-surface (default 0) */
-  double youngs, poisson;       /* of the surface, for the Hertz law's E* (default steel) */
-  double frics, fricd, damp;    /* as demfem_coupling_def */
-  double sfp, sft;              /* as demfem_coupling_def (default 1, 1) */
-  demfem_id belt_velocity[3];   /* as demfem_coupling_def */
+  demfem_id spheres;           /* a part of spheres; 0: every sphere */
+  int64_t node_count;          /* nodes of the surface */
+  const double* positions;     /* [3 node_count] at the start */
+  int64_t element_count;       /* segments */
+  int32_t nodes_per_element;   /* 3 (triangles) or 4 (quads) */
+  int32_t bsort;               /* most steps between two candidate searches (default 100) */
+  const int64_t* connectivity; /* [nodes_per_element element_count], 0-based rows of positions */
+  double thickness;            /* the contact face lies thickness/2 off the mid-surface (default 0) */
+  double youngs, poisson;      /* of the surface, for the Hertz law's E* (default steel) */
+  double frics, fricd, damp;   /* as demfem_coupling_def */
+  double sfp, sft;             /* as demfem_coupling_def (default 1, 1) */
+  demfem_id belt_velocity[3];  /* as demfem_coupling_def */
 } demfem_host_surface_def;
 DEMFEM_API demfem_status demfem_host_surface_def_init(demfem_host_surface_def* def, int64_t size);
 #define demfem_host_surface_def_default(def) demfem_host_surface_def_init((def), (int64_t)sizeof(*(def)))
@@ -458,8 +461,8 @@ DEMFEM_API demfem_status demfem_host_surface_set_state(demfem_world* world, demf
 DEMFEM_API demfem_status demfem_world_advance(demfem_world* world, double host_dt, int64_t* substeps);
 /* forces [3 count] (required), moments [3 count] or NULL: the moments the
  * contacts put on the nodes (rolling friction, an off-centre contact). */
-DEMFEM_API demfem_status demfem_host_surface_forces(const demfem_world* world, demfem_id surface, int64_t count,
-                                                    double* forces, double* moments);
+DEMFEM_API demfem_status demfem_host_surface_forces(const demfem_world* world, demfem_id surface,
+                                                    int64_t count, double* forces, double* moments);
 
 /* The callback form: before each step (of demfem_world_step, _step_to or
  * _run), for each host surface, the library calls the callback with the time
@@ -518,8 +521,8 @@ DEMFEM_API demfem_status demfem_particles_get_ids(const demfem_world* world, int
                                                   int64_t* out);
 /* Writes position, velocity or angular velocity rows (between steps); the
  * next step rebuilds the contact lists and forces from them. */
-DEMFEM_API demfem_status demfem_particles_set(demfem_world* world, int32_t field, int64_t first, int64_t count,
-                                              const double* in, int64_t stride);
+DEMFEM_API demfem_status demfem_particles_set(demfem_world* world, int32_t field, int64_t first,
+                                              int64_t count, const double* in, int64_t stride);
 DEMFEM_API demfem_status demfem_particles_view(const demfem_world* world, int32_t field, demfem_view* view);
 
 DEMFEM_API demfem_status demfem_fe_node_count(const demfem_world* world, int64_t* count);
