@@ -33,6 +33,9 @@ Vec3 turned(const Vec3& v, const Vec3& n) {
 
 void Bonds::form(const Model& model, const Particles& p) {
   const size_t n = p.size();
+  if (!model.bonds.empty() && model.domain.bounded && model.domain.any_periodic())
+    throw Error(Status::InvalidInput,
+                "*DEFINE_DE_BOND: bonds across a periodic *DEMFEM_DOMAIN are not supported; close its sides");
   for (size_t d = 0; d < model.bonds.size(); ++d) {
     const BondDefinition& def = model.bonds[d];
     const std::string what = "*DEFINE_DE_BOND " + std::to_string(d + 1) + ": ";

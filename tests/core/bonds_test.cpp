@@ -142,6 +142,18 @@ TEST(Bonds, TheContactTakesOverOnceTheBondIsGone) {
   EXPECT_EQ(sim.contacts(), 1);
 }
 
+TEST(Bonds, APeriodicDomainIsRefused) {
+  Model m = bonded_model();
+  m.domain.bounded = true;
+  m.domain.lo = {-1, -1, -1};
+  m.domain.hi = {1, 1, 1};
+  m.domain.periodic = {true, false, false};
+  Particles p;
+  test::add_sphere(p, m, 1, kR, {0, 0, 0});
+  Bonds b;
+  EXPECT_THROW(b.form(m, p), Error);
+}
+
 TEST(Bonds, BadValuesNameTheDefinition) {
   Model m = bonded_model();
   m.bonds[0].pbs = 0.0;
