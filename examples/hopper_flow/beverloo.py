@@ -93,7 +93,7 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ax.plot([r[0] for r in rows], [r[3] for r in rows], "o", label="demfem")
-    xs = [4.0 + 0.1 * k for k in range(80)]
+    xs = [4.0 + 0.1 * k for k in range(int(10 * (max(make_decks.RATIOS) + 1 - 4)) + 1)]
 
     def beverloo(x, c, k):
         return c * rho_b * math.sqrt(G) * max((x - k) * make_decks.D_BEAD, 0.0) ** 2.5
