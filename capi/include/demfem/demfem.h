@@ -427,6 +427,7 @@ typedef struct demfem_stats {
   int64_t particles, contacts, wall_contacts, surface_contacts, removed;
   double kinetic_energy, rotational_energy, elastic_energy; /* of the spheres */
   double fe_internal_energy, fe_kinetic_energy, fe_external_work;
+  /* Sources, sinks and bonds: totals since the start (bonds: those intact now). */
   int64_t injected, bonds, broken_bonds;
   double injected_mass, removed_mass, bond_released_energy;
 } demfem_stats;
