@@ -200,7 +200,11 @@ void Simulation::rebuild(bool force_sort) {
     }
     last_sort_step_ = steps_;
   }
-  if (!old_of_new.empty()) ++layout_changes_;
+  if (!old_of_new.empty()) {
+    ++layout_changes_;
+    // Injection only appends, so this map already leads to the step's start.
+    layout_map_ = old_of_new;
+  }
   bonds_.remap(p_);
   nl_.build(p_, d, old_of_new);
   wc_.build(p_, model_.walls, nl_.skin, old_of_new, old_n);
@@ -227,6 +231,10 @@ Status Simulation::fail(Status s, std::string msg) {
 
 Status Simulation::step(bool energy) {
   locked_ = true;
+  layout_before_step_ = layout_changes_;
+  layout_old_size_ = p_.size();
+  layout_map_.clear();
+  layout_remappable_ = true;
   const size_t n = p_.size();
   const double kick = started_ ? dt_ : 0.5 * dt_;
   const Vec3 g = gravity_;
@@ -345,6 +353,7 @@ Status Simulation::refresh() {
     p_.f[i] = p_.t[i] = {};
   }
   ++layout_changes_;  // the spheres jumped: searches by displacement bounds start over
+  layout_remappable_ = false;
   try {
     rebuild(false);
   } catch (const Error& e) {

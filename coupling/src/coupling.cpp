@@ -180,6 +180,70 @@ void DeSurfaceCoupling::refresh_coupled(const Particles& p) {
   radius_.resize(coupled_.size());
 }
 
+bool DeSurfaceCoupling::within_reach(size_t k, uint32_t sg, const std::vector<Vec3>& x) const {
+  const std::array<int32_t, 4>& nd = seg_node_[sg];
+  const std::array<Vec3, 4> xs{x[static_cast<size_t>(nd[0])], x[static_cast<size_t>(nd[1])],
+                               x[static_cast<size_t>(nd[2])], x[static_cast<size_t>(nd[3])]};
+  return closest_point_segment(centre_[k], xs, nd[2] == nd[3]).distance <
+         radius_[k] + seg_half_t_[sg] + margin_;
+}
+
+void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structure& fem,
+                                         const std::vector<uint32_t>& map, size_t old_size) {
+  old_coupled_.assign(coupled_.begin(), coupled_.end());
+  refresh_coupled(p);
+  remapped_.start.assign(coupled_.size() + 1, 0);
+  remapped_.segment.clear();
+  fresh_.clear();
+  for (size_t k = 0; k < coupled_.size(); ++k) {
+    remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
+    const uint32_t o = map.empty() ? coupled_[k] : map[coupled_[k]];
+    const auto it =
+        o < old_size ? std::lower_bound(old_coupled_.begin(), old_coupled_.end(), o) : old_coupled_.end();
+    if (it != old_coupled_.end() && *it == o) {
+      const size_t j = static_cast<size_t>(it - old_coupled_.begin());
+      remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[j],
+                               cand_.segment.begin() + cand_.start[j + 1]);
+    } else {
+      fresh_.push_back(static_cast<uint32_t>(k));  // injected (or newly coupled): its own search below
+    }
+  }
+  remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
+  std::swap(cand_, remapped_);
+  for (size_t k = 0; k < coupled_.size(); ++k) {
+    centre_[k] = p.x[coupled_[k]];
+    radius_[k] = p.radius[coupled_[k]];
+  }
+  if (fresh_.empty()) return;
+  // The new spheres against the segment boxes of the last search: as good as
+  // that search, since the displacement bounds since then still hold.
+  std::vector<Vec3> c(fresh_.size());
+  std::vector<double> r(fresh_.size());
+  for (size_t f = 0; f < fresh_.size(); ++f) {
+    c[f] = centre_[fresh_[f]];
+    r[f] = radius_[fresh_[f]];
+  }
+  broad_->query(c.data(), r.data(), fresh_.size(), margin_, fresh_cand_);
+  const std::vector<Vec3>& x = fem.positions();
+  // Merge: rebuild the rows with the fresh spheres' pruned candidates in place.
+  remapped_.start.assign(coupled_.size() + 1, 0);
+  remapped_.segment.clear();
+  size_t f = 0;
+  for (size_t k = 0; k < coupled_.size(); ++k) {
+    remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
+    if (f < fresh_.size() && fresh_[f] == k) {
+      for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q)
+        if (within_reach(k, fresh_cand_.segment[q], x)) remapped_.segment.push_back(fresh_cand_.segment[q]);
+      ++f;
+    } else {
+      remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[k],
+                               cand_.segment.begin() + cand_.start[k + 1]);
+    }
+  }
+  remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
+  std::swap(cand_, remapped_);
+}
+
 void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
   const std::vector<Vec3>& x = fem.positions();
   boxes_.resize(seg_node_.size());
@@ -206,22 +270,18 @@ void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
   // close a gap wider than the margin before the next search, and it leaves
   // the steps between searches a few candidates per sphere instead of the
   // dozen whose boxes overlap.
+  // The pruned list is written over the front of the same array (it never
+  // overtakes the reading position).
   size_t kept = 0;
+  std::vector<uint32_t>& seg = cand_.segment;
   for (size_t k = 0; k < coupled_.size(); ++k) {
     const uint32_t first = cand_.start[k], last = cand_.start[k + 1];
     cand_.start[k] = static_cast<uint32_t>(kept);
-    for (uint32_t c = first; c < last; ++c) {
-      const uint32_t sg = cand_.segment[c];
-      const std::array<int32_t, 4>& nd = seg_node_[sg];
-      const std::array<Vec3, 4> xs{x[static_cast<size_t>(nd[0])], x[static_cast<size_t>(nd[1])],
-                                   x[static_cast<size_t>(nd[2])], x[static_cast<size_t>(nd[3])]};
-      if (closest_point_segment(centre_[k], xs, nd[2] == nd[3]).distance <
-          radius_[k] + seg_half_t_[sg] + margin_)
-        cand_.segment[kept++] = sg;
-    }
+    for (uint32_t c = first; c < last; ++c)
+      if (within_reach(k, seg[c], x)) seg[kept++] = seg[c];
   }
   cand_.start[coupled_.size()] = static_cast<uint32_t>(kept);
-  cand_.segment.resize(kept);
+  seg.resize(kept);
   moved_spheres_ = moved_nodes_ = 0.0;
   steps_since_search_ = 0;
   ++searches_;
@@ -285,9 +345,15 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   if (t < def_.birth || t > def_.death || (seg_node_.empty() && shapes_.empty())) return Status::Ok;
   try {
     if (dem.layout_changes() != seen_layout_) {  // the DEM reordered, removed or added spheres
-      refresh_coupled(p);
+      const std::vector<uint32_t>* map = nullptr;
+      size_t old_size = 0;
+      if (searches_ > 0 && dem.layout_map(seen_layout_, map, old_size)) {
+        remap_candidates(p, fem, *map, old_size);
+      } else {
+        refresh_coupled(p);
+        steps_since_search_ = def_.bsort;  // search again for the new order
+      }
       seen_layout_ = dem.layout_changes();
-      steps_since_search_ = def_.bsort;  // search again for the new order
     }
     // How far anything may have moved since the last search.
     double vs2 = 0.0, vn2 = 0.0;

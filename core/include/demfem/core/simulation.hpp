@@ -92,6 +92,17 @@ class Simulation {
   // re-sort, a removal, an injection, positions written by a host): what
   // invalidates anything kept by local index. Most rebuilds change neither.
   int64_t layout_changes() const { return layout_changes_; }
+  // How the layout of this step came from that of the step before, when
+  // `from` is that step's count and the change is only a reorder, a removal
+  // or an injection: *map (new index -> index before this step, beyond
+  // old_size: injected; empty: the identity) and old_size. False otherwise
+  // (positions were written, or `from` is older).
+  bool layout_map(int64_t from, const std::vector<uint32_t>*& map, size_t& old_size) const {
+    if (from != layout_before_step_ || !layout_remappable_) return false;
+    map = &layout_map_;
+    old_size = layout_old_size_;
+    return true;
+  }
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
 
@@ -118,6 +129,10 @@ class Simulation {
   int64_t last_sort_step_ = 0;
   int64_t removed_ = 0;
   int64_t layout_changes_ = 0;
+  int64_t layout_before_step_ = 0;  // layout_changes_ when this step began
+  size_t layout_old_size_ = 0;      // spheres when this step began
+  std::vector<uint32_t> layout_map_;
+  bool layout_remappable_ = true;
   double removed_mass_ = 0.0;
   std::vector<Injector> injectors_;
   Bonds bonds_;

@@ -96,6 +96,13 @@ class DeSurfaceCoupling {
                             HistoryIt h0, HistoryIt h1) const;
   void search(const Particles& p, const fem::Structure& fem);
   void refresh_coupled(const Particles& p);
+  // After a reorder, removal or injection: carries the candidates over to
+  // the new local indices and searches only for the spheres that are new.
+  void remap_candidates(const Particles& p, const fem::Structure& fem, const std::vector<uint32_t>& map,
+                        size_t old_size);
+  // Whether segment sg passes within reach + margin of coupled sphere k's
+  // centre (the exact distance, centre_ and radius_ current).
+  bool within_reach(size_t k, uint32_t sg, const std::vector<Vec3>& x) const;
   bool coupled(const Particles& p, size_t i) const;  // by its part or its id
 
   CouplingDefinition def_;
@@ -144,6 +151,8 @@ class DeSurfaceCoupling {
   std::vector<ClosestPoint> scratch_;  // per sphere: the candidates' closest points
   std::vector<uint32_t> scratch_seg_;
   std::vector<uint32_t> order_, accepted_;
+  std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
+  Candidates remapped_, fresh_cand_;
   int64_t contacts_ = 0;
   std::string error_;
 };
