@@ -177,8 +177,27 @@ demfem_control_def control_default() {
 
 const demfem_wall_def kWallDefault{sizeof(demfem_wall_def), {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0.0};
 
-const demfem_fe_part_def kFePartDefault{
-    sizeof(demfem_fe_part_def), 0, DEMFEM_FE_ELASTIC, DEMFEM_SHELL_BELYTSCHKO_TSAY, 0.0, 0.0, 0.3, 0.0, 2, 0};
+demfem_fe_part_def fe_part_default() {
+  const fem::HourglassControl hg;
+  demfem_fe_part_def d{};
+  d.size = sizeof(demfem_fe_part_def);
+  d.material = DEMFEM_FE_ELASTIC;
+  d.formulation = DEMFEM_SHELL_BELYTSCHKO_TSAY;
+  d.poisson = 0.3;
+  d.nip = 2;
+  d.ihq = hg.ihq;
+  d.qm = hg.qm;
+  return d;
+}
+
+demfem_rigid_shape_def shape_default() {
+  demfem_rigid_shape_def d{};
+  d.size = sizeof(demfem_rigid_shape_def);
+  d.kind = DEMFEM_SHAPE_BOX;
+  d.axis_z[2] = 1.0;
+  d.axis_x[0] = 1.0;
+  return d;
+}
 
 demfem_coupling_def coupling_default() {
   const coupling::CouplingDefinition c;
@@ -648,7 +667,7 @@ demfem_status demfem_curve_add(demfem_world* c_world, int64_t count, const doubl
 }
 
 demfem_status demfem_fe_part_def_init(demfem_fe_part_def* def, int64_t size) {
-  return init_def(def, size, kFePartDefault, "demfem_fe_part_def_init");
+  return init_def(def, size, fe_part_default(), "demfem_fe_part_def_init");
 }
 
 demfem_status demfem_fe_part_add(demfem_world* c_world, const demfem_fe_part_def* def, demfem_id* part) {
@@ -656,28 +675,59 @@ demfem_status demfem_fe_part_add(demfem_world* c_world, const demfem_fe_part_def
   return guard(world, "demfem_fe_part_add", [&] {
     need_building(world);
     need(part, "part");
-    const demfem_fe_part_def d = read_def(def, kFePartDefault, "def");
+    const demfem_fe_part_def d = read_def(def, fe_part_default(), "def");
     fem::Model& fm = world->deck.fem;
     if (d.id != 0) need_unique_id(fm.parts, d.id, "FE part");
-    if (d.material != DEMFEM_FE_ELASTIC && d.material != DEMFEM_FE_RIGID)
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->material must be DEMFEM_FE_ELASTIC or DEMFEM_FE_RIGID");
+    if (d.material != DEMFEM_FE_ELASTIC && d.material != DEMFEM_FE_RIGID &&
+        d.material != DEMFEM_FE_VISCOELASTIC)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT,
+           "def->material must be DEMFEM_FE_ELASTIC, DEMFEM_FE_RIGID or DEMFEM_FE_VISCOELASTIC");
     if (d.formulation != DEMFEM_SHELL_BELYTSCHKO_TSAY && d.formulation != DEMFEM_SHELL_MEMBRANE)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT,
            "def->formulation must be DEMFEM_SHELL_BELYTSCHKO_TSAY or DEMFEM_SHELL_MEMBRANE");
     need_positive(d.thickness, "def->thickness");
     if (d.nip < 1 || d.nip > 10) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->nip must lie in 1..10");
-    need_elastic(d.density, d.youngs, d.poisson);
     fem::Material m;
     m.id = next_id(fm.materials);
-    m.kind = d.material == DEMFEM_FE_RIGID ? fem::MaterialKind::Rigid : fem::MaterialKind::Elastic;
     m.density = d.density;
-    m.youngs = d.youngs;
-    m.poisson = d.poisson;
+    if (d.material == DEMFEM_FE_VISCOELASTIC) {
+      need_positive(d.density, "def->density");
+      need_positive(d.bulk, "def->bulk");
+      need_positive(d.g0, "def->g0");
+      if (!(d.gi >= 0.0 && d.gi <= d.g0))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->gi must lie in [0, def->g0]");
+      need_nonnegative(d.beta, "def->beta");
+      if (d.formulation != DEMFEM_SHELL_MEMBRANE)
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT, "DEMFEM_FE_VISCOELASTIC needs DEMFEM_SHELL_MEMBRANE");
+      m.kind = fem::MaterialKind::Viscoelastic;
+      m.bulk = d.bulk;
+      m.g0 = d.g0;
+      m.gi = d.gi;
+      m.beta = d.beta;
+      m.youngs = 9.0 * d.bulk * d.g0 / (3.0 * d.bulk + d.g0);
+      m.poisson = (3.0 * d.bulk - 2.0 * d.g0) / (6.0 * d.bulk + 2.0 * d.g0);
+    } else {
+      need_elastic(d.density, d.youngs, d.poisson);
+      m.kind = d.material == DEMFEM_FE_RIGID ? fem::MaterialKind::Rigid : fem::MaterialKind::Elastic;
+      m.youngs = d.youngs;
+      m.poisson = d.poisson;
+    }
+    if (d.con1 < 0 || d.con1 > 7 || d.con2 < 0 || d.con2 > 7)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->con1 and def->con2 must lie in 0..7");
+    if ((d.con1 != 0 || d.con2 != 0) && d.material != DEMFEM_FE_RIGID)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->con1 and def->con2 are for DEMFEM_FE_RIGID parts");
+    m.cmo = d.con1 != 0 || d.con2 != 0 ? 1 : 0;
+    m.con1 = d.con1;
+    m.con2 = d.con2;
+    if (d.ihq < 0 || d.ihq > 5) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->ihq must lie in 0..5");
+    need_nonnegative(d.qm, "def->qm");
     fem::Part p;
     p.id = d.id != 0 ? d.id : next_id(fm.parts);
     p.formulation = d.formulation == DEMFEM_SHELL_MEMBRANE ? fem::Formulation::Membrane
                                                            : fem::Formulation::BelytschkoTsay;
     p.section.nip = d.nip;
+    p.hourglass.ihq = d.ihq;
+    p.hourglass.qm = d.qm;
     p.material = fm.add_material(m);
     fm.add_part(p);
     world->fe_thickness.resize(fm.parts.size());
@@ -806,6 +856,88 @@ demfem_status demfem_fe_motion_add(demfem_world* c_world, const demfem_fe_motion
     m.birth = d.birth;
     m.death = d.death;
     fm.motions.push_back(m);
+  });
+}
+
+demfem_status demfem_fe_pressure_add(demfem_world* c_world, int64_t count, const int64_t* nodes,
+                                     demfem_id curve, double scale, double arrival) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_fe_pressure_add", [&] {
+    need_building(world);
+    need_count(count, "count");
+    need_finite(scale, "scale");
+    need_finite(arrival, "arrival");
+    const int32_t c = curve_index(world, curve, "curve");
+    if (count == 0) return;
+    need(nodes, "nodes");
+    fem::Model& fm = world->deck.fem;
+    std::vector<fem::SegmentPressure> add(static_cast<size_t>(count));
+    for (int64_t k = 0; k < count; ++k) {
+      fem::SegmentPressure& sp = add[static_cast<size_t>(k)];
+      for (int a = 0; a < 4; ++a) {
+        sp.node[static_cast<size_t>(a)] = fm.node_index(nodes[4 * k + a]);
+        if (sp.node[static_cast<size_t>(a)] < 0)
+          fail(DEMFEM_STATUS_INVALID_ARGUMENT, "segment " + std::to_string(k) + ": node " +
+                                                   std::to_string(nodes[4 * k + a]) + " is not an FE node");
+      }
+      sp.curve = c;
+      sp.scale = scale;
+      sp.arrival = arrival;
+    }
+    fm.pressures.insert(fm.pressures.end(), add.begin(), add.end());
+  });
+}
+
+demfem_status demfem_fe_damping_set(demfem_world* c_world, double value, demfem_id curve) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_fe_damping_set", [&] {
+    need_building(world);
+    need_nonnegative(value, "value");
+    world->deck.fem.damping = {curve_index(world, curve, "curve"), value};
+  });
+}
+
+demfem_status demfem_rigid_shape_def_init(demfem_rigid_shape_def* def, int64_t size) {
+  return init_def(def, size, shape_default(), "demfem_rigid_shape_def_init");
+}
+
+demfem_status demfem_rigid_shape_add(demfem_world* c_world, const demfem_rigid_shape_def* def) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_rigid_shape_add", [&] {
+    need_building(world);
+    const demfem_rigid_shape_def d = read_def(def, shape_default(), "def");
+    fem::Model& fm = world->deck.fem;
+    fem::RigidShape sh;
+    sh.part = static_cast<int32_t>(index_of(world, d.part, Kind::FePart, fm.parts.size(), "def->part"));
+    if (fm.materials[static_cast<size_t>(fm.parts[static_cast<size_t>(sh.part)].material)].kind !=
+        fem::MaterialKind::Rigid)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->part is not a DEMFEM_FE_RIGID part");
+    if (d.kind != DEMFEM_SHAPE_BOX && d.kind != DEMFEM_SHAPE_CYLINDER)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->kind must be DEMFEM_SHAPE_BOX or DEMFEM_SHAPE_CYLINDER");
+    need_finite_vec(d.centre, 1, "def->centre");
+    need_finite_vec(d.axis_z, 1, "def->axis_z");
+    need_finite_vec(d.axis_x, 1, "def->axis_x");
+    const Vec3 z = vec(d.axis_z, 0);
+    if (!(norm(z) > 0.0)) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->axis_z is zero");
+    sh.axis_z = (1.0 / norm(z)) * z;
+    // The box's x: made normal to z, as the keyword does.
+    Vec3 x = vec(d.axis_x, 0);
+    x = x - dot(x, sh.axis_z) * sh.axis_z;
+    if (!(norm(x) > 1e-12)) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->axis_x is parallel to def->axis_z");
+    sh.axis_x = (1.0 / norm(x)) * x;
+    sh.centre = vec(d.centre, 0);
+    if (d.kind == DEMFEM_SHAPE_BOX) {
+      sh.kind = fem::RigidShape::Kind::Box;
+      for (int k = 0; k < 3; ++k) need_positive(d.lengths[k], "def->lengths");
+      sh.size = vec(d.lengths, 0);
+    } else {
+      sh.kind = fem::RigidShape::Kind::Cylinder;
+      need_positive(d.lengths[0], "def->lengths[0] (the radius)");
+      need_positive(d.lengths[1], "def->lengths[1] (the length)");
+      sh.radius = d.lengths[0];
+      sh.length = d.lengths[1];
+    }
+    fm.shapes.push_back(sh);
   });
 }
 

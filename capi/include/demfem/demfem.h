@@ -288,21 +288,29 @@ DEMFEM_API demfem_status demfem_bond_add(demfem_world* world, const demfem_bond_
  * FE structures by calls (shells, membranes, rigid parts)
  * ------------------------------------------------------------------------- */
 
-#define DEMFEM_FE_ELASTIC 1 /* *MAT_ELASTIC */
-#define DEMFEM_FE_RIGID 20  /* *MAT_RIGID */
+#define DEMFEM_FE_ELASTIC 1      /* *MAT_ELASTIC */
+#define DEMFEM_FE_RIGID 20       /* *MAT_RIGID */
+#define DEMFEM_FE_VISCOELASTIC 6 /* *MAT_VISCOELASTIC (membranes) */
 
 #define DEMFEM_SHELL_BELYTSCHKO_TSAY 2 /* *SECTION_SHELL ELFORM 2 */
 #define DEMFEM_SHELL_MEMBRANE 5        /* ELFORM 5 */
 
 typedef struct demfem_fe_part_def {
   int64_t size;
-  int64_t id;          /* PID; 0: the next free one */
-  int32_t material;    /* DEMFEM_FE_ELASTIC or DEMFEM_FE_RIGID */
-  int32_t formulation; /* DEMFEM_SHELL_* */
-  double density, youngs, poisson;
-  double thickness; /* T1 */
-  int32_t nip;      /* integration points through the thickness (Belytschko-Tsay; default 2) */
+  int64_t id;                      /* PID; 0: the next free one */
+  int32_t material;                /* DEMFEM_FE_ELASTIC, _RIGID or _VISCOELASTIC */
+  int32_t formulation;             /* DEMFEM_SHELL_* */
+  double density, youngs, poisson; /* youngs and poisson: not for _VISCOELASTIC */
+  double thickness;                /* T1 */
+  int32_t nip;                     /* integration points through the thickness (Belytschko-Tsay; default 2) */
   int32_t reserved;
+  /* DEMFEM_FE_RIGID: constrained translations and rotations in global axes,
+   * LS-DYNA's CON1 and CON2 codes (0 free, 1 x, 2 y, 3 z, 4 x y, 5 y z, 6 z x, 7 all). */
+  int32_t con1, con2;
+  double bulk, g0, gi, beta; /* DEMFEM_FE_VISCOELASTIC: BULK, G0, GI, BETA of *MAT_006 */
+  int32_t ihq;               /* *HOURGLASS IHQ 0-5 (Belytschko-Tsay; default 4) */
+  int32_t reserved2;
+  double qm; /* hourglass coefficient QM (default 0.1) */
 } demfem_fe_part_def;
 DEMFEM_API demfem_status demfem_fe_part_def_init(demfem_fe_part_def* def, int64_t size);
 #define demfem_fe_part_def_default(def) demfem_fe_part_def_init((def), (int64_t)sizeof(*(def)))
@@ -325,6 +333,35 @@ DEMFEM_API demfem_status demfem_fe_spc_add(demfem_world* world, int64_t count, c
  * 5-7 moment), scale * curve(t) (curve 0: constant 1). */
 DEMFEM_API demfem_status demfem_fe_load_add(demfem_world* world, int64_t node_id, int32_t dof,
                                             demfem_id curve, double scale);
+
+/* *LOAD_SEGMENT: pressures on count segments, nodes [4 count] FE node ids
+ * (n3 = n4: a triangle), scale * curve(t - arrival) from the arrival time on,
+ * pushing against the segment's normal (n1 -> n2 -> n3 right-handed). */
+DEMFEM_API demfem_status demfem_fe_pressure_add(demfem_world* world, int64_t count, const int64_t* nodes,
+                                                demfem_id curve, double scale, double arrival);
+
+/* *DAMPING_GLOBAL: mass-proportional damping of the FE nodes, value * curve(t)
+ * (curve 0: constant). */
+DEMFEM_API demfem_status demfem_fe_damping_set(demfem_world* world, double value, demfem_id curve);
+
+#define DEMFEM_SHAPE_BOX 1
+#define DEMFEM_SHAPE_CYLINDER 2
+
+/* *DEMFEM_RIGID_SHAPE: a box or cylinder that moves with a DEMFEM_FE_RIGID
+ * part and stands for its surface in couplings. */
+typedef struct demfem_rigid_shape_def {
+  int64_t size;
+  demfem_id part;
+  int32_t kind; /* DEMFEM_SHAPE_* */
+  int32_t reserved;
+  double centre[3];
+  double axis_z[3];  /* the box's local z, the cylinder's axis (default global z) */
+  double axis_x[3];  /* the box's local x, normal to axis_z (default global x) */
+  double lengths[3]; /* box: edges along local x, y, z; cylinder: radius, length */
+} demfem_rigid_shape_def;
+DEMFEM_API demfem_status demfem_rigid_shape_def_init(demfem_rigid_shape_def* def, int64_t size);
+#define demfem_rigid_shape_def_default(def) demfem_rigid_shape_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_rigid_shape_add(demfem_world* world, const demfem_rigid_shape_def* def);
 
 #define DEMFEM_MOTION_VELOCITY 0     /* VAD 0 */
 #define DEMFEM_MOTION_ACCELERATION 1 /* VAD 1 */
