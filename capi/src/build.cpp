@@ -591,9 +591,7 @@ demfem_status demfem_bond_add(demfem_world* c_world, const demfem_bond_def* def,
     need(bond, "bond");
     const demfem_bond_def d = read_def(def, bond_default(), "def");
     BondDefinition b;
-    const int32_t part = sphere_part_index(world, d.spheres);
-    for (size_t k = 0; k < world->deck.model.parts.size(); ++k)
-      if (part < 0 || static_cast<int32_t>(k) == part) b.parts.push_back(static_cast<int32_t>(k));
+    b.parts = io::sphere_parts(world->deck.model.parts.size(), sphere_part_index(world, d.spheres));
     need_positive(d.pbn, "def->pbn");
     need_positive(d.pbs, "def->pbs");
     need_nonnegative(d.pbn_s, "def->pbn_s");

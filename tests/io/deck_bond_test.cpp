@@ -95,9 +95,9 @@ TEST(DeckBond, ErrorsNameTheLineAndField) {
   EXPECT_TRUE(contains(error_of(l), "node set 9 is not defined")) << error_of(l);
 }
 
-TEST(DeckBond, ARunCountsTheBondsInGlstat) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("demfem_bond_" + std::to_string(::getpid()));
+using DeckBondRun = TempDir;
+
+TEST_F(DeckBondRun, ARunCountsTheBondsInGlstat) {
   RunOptions opt;
   opt.out_dir = dir.string();
   const Summary s = run_case(parse_deck(join(base()), "b.k"), opt);
@@ -130,7 +130,6 @@ TEST(DeckBond, ARunCountsTheBondsInGlstat) {
   const std::string xdmf = slurp(dir / "states.xdmf");
   EXPECT_TRUE(contains(xdmf, "TopologyType=\"Polyline\"")) << xdmf;
   EXPECT_TRUE(contains(xdmf, "bonds/sigma"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

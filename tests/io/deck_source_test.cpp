@@ -107,9 +107,9 @@ TEST(DeckSources, ErrorsNameTheLineAndField) {
   EXPECT_TRUE(contains(error_of(l), "bad.k:20: *DEFINE_BOX: field XMX must exceed XMN")) << error_of(l);
 }
 
-TEST(DeckSources, ARunReportsInjectedAndRemovedTotals) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("demfem_sources_" + std::to_string(::getpid()));
+using DeckSourcesRun = TempDir;
+
+TEST_F(DeckSourcesRun, ARunReportsInjectedAndRemovedTotals) {
   RunOptions opt;
   opt.out_dir = dir.string();
   const Summary s = run_case(parse_deck(join(base()), "src.k"), opt);
@@ -130,7 +130,6 @@ TEST(DeckSources, ARunReportsInjectedAndRemovedTotals) {
   const std::vector<std::string> last = split(rows.back(), ',');
   EXPECT_NEAR(std::stod(last.at(column("injected_mass"))), s.injected_mass, 1e-9 * s.injected_mass);  // %.9e
   EXPECT_EQ(std::stoll(last.at(column("injected"))), s.injected);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
