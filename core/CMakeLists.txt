@@ -1,5 +1,7 @@
 add_library(demfem_core
   src/material.cpp
+  src/model.cpp
+  src/contact_model.cpp
   src/particles.cpp
   src/neighbour_list.cpp
   src/wall_contacts.cpp

@@ -12,6 +12,7 @@ add_library(demfem_coupling
   src/broad_phase_fcl.cpp
   src/broad_phase_grid.cpp
   src/coupling.cpp
+  src/coupling_contacts.cpp
   src/convex_shape.cpp
 )
 add_library(demfem::coupling ALIAS demfem_coupling)

@@ -3,67 +3,65 @@
 #include <cmath>
 #include <limits>
 
-#include "demfem/core/law/capillary.hpp"
-#include "demfem/core/law/normal_hertz.hpp"
-#include "demfem/core/law/normal_linear.hpp"
-#include "demfem/core/law/rolling_epsd2.hpp"
-#include "demfem/core/law/tangential_history.hpp"
-#include "demfem/core/law/twisting_sds.hpp"
-
 namespace demfem {
 
 ContactParameters ContactParameters::from(const Model& model) {
   ContactParameters cp;
   const DeControl& de = model.de;
   cp.law = de.law;
+  cp.normk = de.normk;
   cp.parts = static_cast<int>(model.parts.size());
-  cp.bulk.resize(cp.parts);
-  cp.y_eff.resize(size_t(cp.parts) * cp.parts);
-  cp.g_eff.resize(size_t(cp.parts) * cp.parts);
-  cp.wall_y.resize(cp.parts);
-  cp.wall_g.resize(cp.parts);
-  for (int a = 0; a < cp.parts; ++a) {
-    const Material& ma = model.materials[model.parts[a].material];
+  cp.walls = static_cast<int>(model.walls.size());
+  const size_t np = static_cast<size_t>(cp.parts);
+  cp.bulk.resize(np);
+  cp.y_eff.resize(np * np);
+  cp.wall_y.resize(np);
+  cp.pair.resize(np * np);
+  const PairCoefficients global = model.pair_coefficients(-1, -1);
+  for (size_t a = 0; a < np; ++a) {
+    const Material& ma = model.materials[static_cast<size_t>(model.parts[a].material)];
     cp.bulk[a] = ma.bulk_modulus();
     cp.wall_y[a] = law::hertz_y_eff(ma.youngs, ma.poisson, ma.youngs, ma.poisson);
-    cp.wall_g[a] = law::hertz_g_eff(ma.youngs, ma.poisson, ma.youngs, ma.poisson);
-    for (int b = 0; b < cp.parts; ++b) {
-      const Material& mb = model.materials[model.parts[b].material];
-      cp.y_eff[size_t(a) * cp.parts + b] = law::hertz_y_eff(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
-      cp.g_eff[size_t(a) * cp.parts + b] = law::hertz_g_eff(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
+    const double wall_g = law::hertz_g_eff(ma.youngs, ma.poisson, ma.youngs, ma.poisson);
+    for (size_t b = 0; b < np; ++b) {
+      const Material& mb = model.materials[static_cast<size_t>(model.parts[b].material)];
+      const double y = law::hertz_y_eff(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
+      const double g = law::hertz_g_eff(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
+      cp.y_eff[a * np + b] = y;
+      ContactModel& m = cp.pair[a * np + b];
+      m = make_contact_model(model.pair_coefficients(static_cast<int32_t>(a), static_cast<int32_t>(b)),
+                             de.normk, de.sheark, y, g);
+      if (de.capillary()) {
+        m.gamma = de.gamma;
+        m.capvol = de.capvol;
+        m.capang = de.capang;
+      }
+      cp.tangential |= m.mu > 0.0;
+      cp.rolling |= m.mu_r > 0.0;
+      cp.twisting |= m.frict > 0.0;
+    }
+    // Walls: the global coefficients with the wall's own friction (>= 1: no sliding).
+    for (const PlanarWall& w : model.walls) {
+      PairCoefficients c = global;
+      c.fric = w.fric >= 1.0 ? std::numeric_limits<double>::infinity() : w.fric;
+      cp.wall.push_back(make_contact_model(c, de.normk, de.sheark, cp.wall_y[a], wall_g));
+      cp.tangential |= w.fric > 0.0;
     }
   }
-  cp.beta = law::hertz_beta(de.cor);
-  for (size_t k = 0; k < cp.y_eff.size(); ++k)
-    cp.hertz.push_back(law::hertz_constants(cp.y_eff[k], cp.g_eff[k], cp.beta));
-  for (int a = 0; a < cp.parts; ++a)
-    cp.wall_hertz.push_back(law::hertz_constants(cp.wall_y[a], cp.wall_g[a], cp.beta));
-  cp.linear = law::linear_dashpots(de.ndamp, de.tdamp, de.sheark);
-  for (const PlanarWall& w : model.walls)
-    cp.wall_mu.push_back(w.fric >= 1.0 ? std::numeric_limits<double>::infinity() : w.fric);
-  cp.ndamp = de.ndamp;
-  cp.tdamp = de.tdamp;
-  cp.normk = de.normk;
-  cp.sheark = de.sheark;
-  cp.mu = de.fric;
-  cp.mu_r = de.fricr;
-  cp.frict = de.frict;
-  // Walls with friction need the tangential spring even when FRIC = 0.
-  bool wall_friction = false;
-  for (const PlanarWall& w : model.walls) wall_friction |= w.fric > 0.0;
-  cp.tangential = de.tangential() || wall_friction;
-  cp.rolling = de.rolling();
-  cp.twisting = de.twisting();
+  // The walls use the global rolling and twisting coefficients even when
+  // every pair of parts has its own.
+  cp.tangential |= de.tangential();
+  cp.rolling |= de.rolling();
+  cp.twisting |= de.twisting();
   cp.capillary = de.capillary();
-  cp.gamma = de.gamma;
-  cp.capvol = de.capvol;
-  cp.capang = de.capang;
+  cp.options = {cp.tangential, cp.rolling, cp.twisting, cp.capillary};
   return cp;
 }
 
 double ContactParameters::capillary_reach(double r_max) const {
-  if (!capillary) return 0.0;
-  return law::capillary(r_max, r_max, gamma, capvol, capang).rupture;
+  if (!capillary || pair.empty()) return 0.0;
+  const ContactModel& m = pair[0];
+  return law::capillary(r_max, r_max, m.gamma, m.capvol, m.capang).rupture;
 }
 
 namespace {
@@ -71,8 +69,9 @@ namespace {
 // Sphere-sphere forces, row by row over the Verlet list so that the owner's
 // sums stay in registers. (A separate tight scan for the pairs in reach
 // followed by the law over those was measured slower, in loose and in dense
-// packings alike.)
-template <NormalLaw L>
+// packings alike.) `Single`: one part, so one model and one bulk modulus,
+// held in registers.
+template <NormalLaw L, bool Single>
 ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt,
                        bool want_energy) {
   ForceStats st;
@@ -92,9 +91,13 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
   Vec3* roll = nl.roll.data();
   double* twist = nl.twist.data();
   const Vec3* shift = nl.shift;
-  const bool single_part = cp.parts == 1;
+  const ContactOptions on = cp.options;
+  const bool turns = on.tangential || on.rolling || on.twisting;
+  const ContactModel m0 = cp.pair.empty() ? ContactModel{} : cp.pair[0];
   const double bulk0 = cp.bulk.empty() ? 0.0 : cp.bulk[0];
-  const law::HertzConstants hertz0 = cp.hertz.empty() ? law::HertzConstants{} : cp.hertz[0];
+  const ContactModel* __restrict models = cp.pair.data();
+  const double* __restrict bulk = cp.bulk.data();
+  const size_t np = static_cast<size_t>(cp.parts);
 
   const uint32_t* __restrict row = nl.row_start.data();
   const double extra = nl.extra_range;
@@ -114,19 +117,20 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
         if (touching[k]) {
           touching[k] = 0;
           shear[k] = {};
-          if (cp.rolling) roll[k] = {};
-          if (cp.twisting) twist[k] = 0.0;
+          if (on.rolling) roll[k] = {};
+          if (on.twisting) twist[k] = 0.0;
         }
       };
       if (r2 >= reach * reach) {
         forget();
         continue;
       }
+      const ContactModel& m = Single ? m0 : models[static_cast<size_t>(part[i]) * np + part[j]];
       if (r2 >= rsum * rsum) {
         // in reach of a capillary bridge only
         forget();
         const double dist = std::sqrt(r2);
-        const double fc = law::capillary(ri, rj, cp.gamma, cp.capvol, cp.capang).force(dist - rsum);
+        const double fc = m.cohesion_apart(ri, rj, dist - rsum);
         if (fc != 0.0) {
           const Vec3 F = (fc / dist) * d;
           fi += F;
@@ -139,63 +143,55 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       // one division for 1/dist, m* = 1/(1/m_i + 1/m_j) and R*
       const double im_sum = imi + inv_mass[j];
       const double inv = 1.0 / (dist * im_sum * rsum);
-      const Vec3 nrm = (im_sum * rsum * inv) * d;
-      const double overlap = rsum - dist;
-      const double m_eff = dist * rsum * inv;
-      const double r_eff = ri * rj * dist * im_sum * inv;
+      ContactInput in;
+      in.n = (im_sum * rsum * inv) * d;
+      in.overlap = rsum - dist;
+      in.m_eff = dist * rsum * inv;
+      in.r_eff = ri * rj * dist * im_sum * inv;
       const Vec3 vr = vi - v[j];
-      const double vn = dot(vr, nrm);
-
-      law::SpringDashpots sd;
-      double sqrt_rd = 0.0, energy_n = 0.0;
+      in.vn = dot(vr, in.n);
+      in.r_i = ri;
+      in.r_j = rj;
       if constexpr (L == NormalLaw::Linear) {
-        const double kn = single_part
-                              ? law::linear_stiffness(bulk0 * ri, bulk0 * rj, cp.normk)
-                              : law::linear_stiffness(cp.bulk[part[i]] * ri, cp.bulk[part[j]] * rj, cp.normk);
-        sd = law::linear_contact(cp.linear, kn, m_eff);
-        if (cp.twisting) sqrt_rd = std::sqrt(r_eff * overlap);
-        if (want_energy) energy_n = 0.5 * sd.kn * overlap * overlap;
-      } else {
-        sqrt_rd = std::sqrt(r_eff * overlap);
-        sd =
-            law::hertz_contact(single_part ? hertz0 : cp.hertz[part[i] * cp.parts + part[j]], sqrt_rd, m_eff);
-        if (want_energy) energy_n = 0.4 * sd.kn * overlap * overlap;
+        in.kr_i = (Single ? bulk0 : bulk[part[i]]) * ri;
+        in.kr_j = (Single ? bulk0 : bulk[part[j]]) * rj;
       }
-      const double fn = sd.kn * overlap - sd.gn * vn;
       touching[k] = 1;
       ++st.contacts;
-      double fn_total = fn;
-      if (cp.capillary) fn_total -= law::capillary(ri, rj, cp.gamma, cp.capvol, cp.capang).max_force;
-      Vec3 F = fn_total * nrm;
-      if (cp.tangential || cp.rolling || cp.twisting) {
-        Vec3 tj{};
+      ContactSprings h{shear + k, on.rolling ? roll + k : nullptr, on.twisting ? twist + k : nullptr};
+      ContactForces c;
+      if (turns) {
         const Vec3 wj = w[j];
-        if (cp.tangential) {
-          const double lever_i = ri - 0.5 * overlap, lever_j = rj - 0.5 * overlap;
-          const Vec3 vt = vr - vn * nrm - cross(lever_i * wi + lever_j * wj, nrm);
-          const Vec3 ft = law::tangential_force(shear[k], nrm, vt, sd.kt, sd.gt, cp.mu, fn, dt);
-          F += ft;
-          const Vec3 arm = cross(nrm, ft);  // torque per unit lever, with a minus sign
+        in.w_rel = wi - wj;
+        // Levers to the contact point r - d/2, so that the torques conserve
+        // angular momentum exactly.
+        const double lever_i = ri - 0.5 * in.overlap, lever_j = rj - 0.5 * in.overlap;
+        c = evaluate<L>(
+            m, on, in, [&] { return vr - in.vn * in.n - cross(lever_i * wi + lever_j * wj, in.n); }, h, dt,
+            want_energy);
+        Vec3 tj{};
+        if (on.tangential) {
+          const Vec3 arm = cross(in.n, c.ft);  // torque per unit lever, with a minus sign
           ti -= lever_i * arm;
           tj -= lever_j * arm;
-          if (want_energy) st.elastic_energy += 0.5 * sd.kt * norm2(shear[k]);
+          if (want_energy) st.elastic_energy += c.energy_t;
         }
-        if (cp.rolling) {
-          const Vec3 mr = law::rolling_torque(roll[k], nrm, wi - wj, sd.kn, cp.mu_r, r_eff, fn, dt);
-          ti += mr;
-          tj -= mr;
+        if (on.rolling) {
+          ti += c.m_roll;
+          tj -= c.m_roll;
         }
-        if (cp.twisting) {
-          const double mq =
-              law::twisting_torque(twist[k], dot(wi - wj, nrm), sd.kt, sd.gt, sqrt_rd, cp.frict, fn, dt);
-          ti += mq * nrm;
-          tj -= mq * nrm;
+        if (on.twisting) {
+          ti += c.m_twist * in.n;
+          tj -= c.m_twist * in.n;
         }
         t[j] += tj;
+      } else {
+        c = evaluate<L>(
+            m, on, in, [] { return Vec3{}; }, h, dt, want_energy);
       }
-      fi += F;
-      f[j] -= F;
-      st.elastic_energy += energy_n;
+      fi += c.force;
+      f[j] -= c.force;
+      st.elastic_energy += c.energy_n;
     }
     f[i] += fi;
     t[i] += ti;
@@ -207,6 +203,7 @@ template <NormalLaw L>
 ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,
                        WallContacts& wc, double dt, bool want_energy) {
   ForceStats st;
+  const size_t nw = walls.size();
   for (size_t c = 0; c < wc.size(); ++c) {
     const uint32_t i = wc.sphere[c];
     const PlanarWall& wall = walls[wc.wall[c]];
@@ -223,44 +220,41 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
       }
       continue;
     }
-    const double m_eff = p.mass(i);
-    const double r_eff = ri;
+    const int32_t a = p.part[i];
+    const ContactModel& m = cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]];
+    // A wall is a partner of infinite radius and mass, at rest.
+    ContactInput in;
+    in.n = nrm;
+    in.overlap = overlap;
+    in.m_eff = p.mass(i);
+    in.r_eff = ri;
     const Vec3 vr = p.v[i];
-    const double vn = dot(vr, nrm);
-    const int a = p.part[i];
-    law::SpringDashpots sd;
-    double sqrt_rd = 0.0, energy_n = 0.0;
-    if constexpr (L == NormalLaw::Linear) {
-      const double kn =
-          law::linear_stiffness(cp.bulk[a] * ri, std::numeric_limits<double>::infinity(), cp.normk);
-      sd = law::linear_contact(cp.linear, kn, m_eff);
-      if (cp.twisting) sqrt_rd = std::sqrt(r_eff * overlap);
-      if (want_energy) energy_n = 0.5 * sd.kn * overlap * overlap;
-    } else {
-      sqrt_rd = std::sqrt(r_eff * overlap);
-      sd = law::hertz_contact(cp.wall_hertz[a], sqrt_rd, m_eff);
-      if (want_energy) energy_n = 0.4 * sd.kn * overlap * overlap;
-    }
-    const double fn = sd.kn * overlap - sd.gn * vn;
+    in.vn = dot(vr, nrm);
+    in.r_i = ri;
+    in.r_j = std::numeric_limits<double>::infinity();
+    in.kr_i = cp.bulk[static_cast<size_t>(a)] * ri;
+    in.kr_j = std::numeric_limits<double>::infinity();
+    const Vec3 wi = p.w[i];
+    const double lever = s;
+    ContactOptions on = cp.options;
+    on.tangential = on.tangential && m.mu > 0.0;
+    on.capillary = false;
+    in.w_rel = wi;
     wc.touching[c] = 1;
     ++st.contacts;
-    Vec3 F = fn * nrm;
-    const Vec3 wi = p.w[i];
-    const double mu = cp.wall_mu[wc.wall[c]];
-    if (cp.tangential && mu > 0.0) {
-      const double lever = s;
-      const Vec3 vt = vr - vn * nrm - cross(lever * wi, nrm);
-      const Vec3 ft = law::tangential_force(wc.shear[c], nrm, vt, sd.kt, sd.gt, mu, fn, dt);
-      F += ft;
-      p.t[i] -= lever * cross(nrm, ft);
-      if (want_energy) st.elastic_energy += 0.5 * sd.kt * norm2(wc.shear[c]);
+    auto slip = [&] { return vr - in.vn * nrm - cross(lever * wi, nrm); };
+    const ContactForces f =
+        evaluate<L>(m, on, in, slip,
+                    {&wc.shear[c], on.rolling ? &wc.roll[c] : nullptr, on.twisting ? &wc.twist[c] : nullptr},
+                    dt, want_energy);
+    if (on.tangential) {
+      p.t[i] -= lever * cross(nrm, f.ft);
+      if (want_energy) st.elastic_energy += f.energy_t;
     }
-    if (cp.rolling) p.t[i] += law::rolling_torque(wc.roll[c], nrm, wi, sd.kn, cp.mu_r, r_eff, fn, dt);
-    if (cp.twisting)
-      p.t[i] +=
-          law::twisting_torque(wc.twist[c], dot(wi, nrm), sd.kt, sd.gt, sqrt_rd, cp.frict, fn, dt) * nrm;
-    p.f[i] += F;
-    st.elastic_energy += energy_n;
+    if (on.rolling) p.t[i] += f.m_roll;
+    if (on.twisting) p.t[i] += f.m_twist * nrm;
+    p.f[i] += f.force;
+    st.elastic_energy += f.energy_n;
   }
   return st;
 }
@@ -268,8 +262,12 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
 }  // namespace
 
 ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy) {
-  return cp.law == NormalLaw::Hertz ? pair_kernel<NormalLaw::Hertz>(cp, p, nl, dt, energy)
-                                    : pair_kernel<NormalLaw::Linear>(cp, p, nl, dt, energy);
+  const bool single = cp.parts == 1;
+  if (cp.law == NormalLaw::Hertz)
+    return single ? pair_kernel<NormalLaw::Hertz, true>(cp, p, nl, dt, energy)
+                  : pair_kernel<NormalLaw::Hertz, false>(cp, p, nl, dt, energy);
+  return single ? pair_kernel<NormalLaw::Linear, true>(cp, p, nl, dt, energy)
+                : pair_kernel<NormalLaw::Linear, false>(cp, p, nl, dt, energy);
 }
 
 ForceStats wall_forces(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,

@@ -50,7 +50,7 @@ Injector::Injector(const Model& model, size_t index) : index_(index), rng_(model
   next_r_ = draw_radius();
 }
 
-double Injector::sphere_mass(double r) const { return 4.0 / 3.0 * std::numbers::pi * r * r * r * density_; }
+double Injector::sphere_mass(double r) const { return demfem::sphere_mass(r, density_); }
 
 double Injector::draw_radius() {
   // The model is fixed for the run: its injection is read through the index

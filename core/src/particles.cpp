@@ -1,5 +1,7 @@
 #include "demfem/core/particles.hpp"
 
+#include "demfem/core/material.hpp"
+
 namespace demfem {
 
 void Particles::reserve(size_t n) {
@@ -17,7 +19,7 @@ void Particles::reserve(size_t n) {
 
 void Particles::add(int64_t node_id, int32_t part_index, double r, double m, double inertia_,
                     const Vec3& position, const Vec3& velocity, const Vec3& angular) {
-  const double in = inertia_ > 0.0 ? inertia_ : 0.4 * m * r * r;
+  const double in = inertia_ > 0.0 ? inertia_ : sphere_inertia(m, r);
   id.push_back(node_id);
   part.push_back(part_index);
   radius.push_back(r);

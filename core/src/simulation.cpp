@@ -23,7 +23,7 @@ Simulation::Simulation(Model model, Particles particles)
     : model_(std::move(model)), p_(std::move(particles)) {
   validate();
   cp_ = ContactParameters::from(model_);
-  rotations_ = model_.de.rotations() || cp_.tangential;
+  rotations_ = cp_.tangential || cp_.rolling || cp_.twisting;
   for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k);
   if (!model_.bonds.empty()) {
     bonds_.form(model_, p_);
@@ -67,7 +67,7 @@ Simulation::Simulation(Model model, Particles particles)
     for (const Injection& in : model_.injections) {
       const double rho =
           model_.materials[static_cast<size_t>(model_.parts[static_cast<size_t>(in.part)].material)].density;
-      const double m = 4.0 / 3.0 * std::numbers::pi * in.r_min * in.r_min * in.r_min * rho;
+      const double m = sphere_mass(in.r_min, rho);
       probe.add(0, in.part, in.r_min, m, 0.0, in.centre, in.velocity);
     }
     dt_ = stable_time_step(model_, cp_, probe);
@@ -92,25 +92,15 @@ void Simulation::validate() const {
     if (part.material < 0 || part.material >= static_cast<int>(model_.materials.size()))
       throw Error(Status::InvalidInput, "part " + std::to_string(part.id) + " has no material");
   }
-  for (const Material& m : model_.materials) {
-    const std::string what = "material " + std::to_string(m.id);
-    if (!(m.density > 0.0) || !std::isfinite(m.density))
-      throw Error(Status::InvalidInput, what + ": density RO must be positive");
-    if (!(m.youngs > 0.0) || !std::isfinite(m.youngs))
-      throw Error(Status::InvalidInput, what + ": Young's modulus E must be positive");
-    if (!(m.poisson > -1.0 && m.poisson < 0.5))
-      throw Error(Status::InvalidInput, what + ": Poisson's ratio PR must lie in (-1, 0.5)");
-  }
-  const DeControl& de = model_.de;
-  if (de.law == NormalLaw::Hertz && !(de.cor > 0.0 && de.cor <= 1.0))
-    throw Error(Status::InvalidInput, "*DEMFEM_DE_MODEL: COR must lie in (0, 1]");
-  if (de.normk == 0.0 || !std::isfinite(de.normk))
-    throw Error(Status::InvalidInput, "*CONTROL_DISCRETE_ELEMENT: NORMK must be non-zero");
-  for (double val : {de.ndamp, de.tdamp})
-    if (!(val >= 0.0 && val <= 1.0))
-      throw Error(Status::InvalidInput, "*CONTROL_DISCRETE_ELEMENT: NDAMP and TDAMP must lie in [0, 1]");
-  if (de.fric < 0.0 || de.fricr < 0.0 || de.frict < 0.0 || de.sheark < 0.0)
-    throw Error(Status::InvalidInput, "friction coefficients and SHEARK must not be negative");
+  for (const Material& m : model_.materials)
+    if (FieldCheck e = m.check())
+      throw Error(Status::InvalidInput, "material " + std::to_string(m.id) + ": " + e->field + " " + e->rule);
+  if (FieldCheck e = model_.de.check())
+    throw Error(Status::InvalidInput,
+                "*CONTROL_DISCRETE_ELEMENT / *DEMFEM_DE_MODEL: " + e->field + " " + e->rule);
+  std::string what;
+  if (const int32_t k = model_.check_pairs(what); k >= 0)
+    throw Error(Status::InvalidInput, "*DEMFEM_DE_PAIR " + std::to_string(k + 1) + ": " + what);
   const Domain& d = model_.domain;
   if (d.bounded)
     for (int k = 0; k < 3; ++k)

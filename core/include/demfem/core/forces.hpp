@@ -1,13 +1,13 @@
 #pragma once
 // Contact forces: sphere-sphere over the neighbour list and sphere-wall over
-// the wall candidates. The contact law is chosen once per call (a template on
-// the normal law, runtime flags for the optional sub-models that are hoisted
-// out of the loop by the branch predictor): no virtual call per contact.
+// the wall candidates, each contact through its pair's ContactModel. The
+// normal law is a template parameter of the kernels and the optional
+// sub-models are flags of the call, hoisted out of the loop: no virtual call
+// and no branch on the law per contact.
 #include <cstdint>
 #include <vector>
 
-#include "demfem/core/law/normal_hertz.hpp"
-#include "demfem/core/law/normal_linear.hpp"
+#include "demfem/core/contact_model.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/neighbour_list.hpp"
 #include "demfem/core/particles.hpp"
@@ -15,26 +15,27 @@
 
 namespace demfem {
 
-// Everything the kernels need, derived once from the model.
+// The contact models of a DEM run, built once from the model: one per pair
+// of sphere parts (the global coefficients with the pair's *DEMFEM_DE_PAIR)
+// and one per sphere part and planar wall (the global coefficients with the
+// wall's FRIC).
 struct ContactParameters {
   NormalLaw law = NormalLaw::Linear;
   int parts = 0;
-  std::vector<double> bulk;                     // [parts] bulk modulus k (linear law)
-  std::vector<double> y_eff;                    // [parts * parts] Y* of each part pair (Hertz)
-  std::vector<double> g_eff;                    // [parts * parts] G*
-  std::vector<double> wall_y;                   // [parts] Y* against a half-space of the same material
-  std::vector<double> wall_g;                   // [parts]
-  std::vector<law::HertzConstants> hertz;       // [parts * parts]
-  std::vector<law::HertzConstants> wall_hertz;  // [parts]
-  law::LinearDashpots linear;
-  std::vector<double> wall_mu;  // [walls] Coulomb coefficient of each wall (inf: no sliding)
-  double beta = 0.0;            // Hertz damping from the restitution
-  double ndamp = 0.0, tdamp = 0.0, normk = 0.01, sheark = 2.0 / 7.0;
-  double mu = 0.0, mu_r = 0.0, frict = 0.0;
-  bool tangential = false, rolling = false, twisting = false, capillary = false;
-  double gamma = 0.0, capvol = 0.0, capang = 0.0;
+  int walls = 0;
+  std::vector<double> bulk;        // [parts] bulk modulus k (linear law: Kn from k r)
+  std::vector<double> y_eff;       // [parts * parts] Y* of each part pair (the Hertz time step)
+  std::vector<double> wall_y;      // [parts] Y* against a half-space of the same material
+  std::vector<ContactModel> pair;  // [parts * parts], symmetric
+  std::vector<ContactModel> wall;  // [parts * walls]
+  double normk = 0.01;             // NORMK (the linear time step)
+  // The sub-models the sphere-sphere kernel runs: those of any pair (and
+  // the tangential spring when a wall has friction).
+  ContactOptions options;
+  bool tangential = false, rolling = false, twisting = false, capillary = false;  // = options
 
   static ContactParameters from(const Model& model);
+  const ContactModel& pair_model(int32_t a, int32_t b) const { return pair[size_t(a) * parts + b]; }
   // Largest capillary rupture distance over pairs of spheres up to radius r_max.
   double capillary_reach(double r_max) const;
 };

@@ -4,18 +4,17 @@
 // contact lists of a Simulation).
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "demfem/base/curve.hpp"
+#include "demfem/base/rules.hpp"
 #include "demfem/base/vec3.hpp"
+#include "demfem/core/contact_model.hpp"
 #include "demfem/core/material.hpp"
 
 namespace demfem {
-
-enum class NormalLaw : int {
-  Linear = 0,  // LS-DYNA's linear spring-dashpot (*CONTROL_DISCRETE_ELEMENT)
-  Hertz = 1,   // Hertz-Mindlin with history, LIGGGHTS `model hertz tangential history`
-};
 
 // *CONTROL_DISCRETE_ELEMENT (cards 1, 2) and *DEMFEM_DE_MODEL.
 struct DeControl {
@@ -39,6 +38,22 @@ struct DeControl {
   bool twisting() const { return frict > 0.0; }
   bool capillary() const { return cap == 1 && gamma > 0.0 && capvol > 0.0; }
   bool rotations() const { return tangential() || rolling() || twisting(); }
+  // NDAMP, TDAMP in [0, 1]; FRIC, FRICR, FRICT, SHEARK not negative; NORMK
+  // non-zero; COR in (0, 1]; CAP 0 or 1, and with CAP = 1 GAMMA and VOL
+  // positive, ANG in [0, 90) degrees.
+  FieldCheck check() const;
+};
+
+// *DEMFEM_DE_PAIR: the coefficients of the contacts between the spheres of
+// two parts where they differ from the global ones (as LIGGGHTS's
+// peratomtypepair tables). An unset field keeps the *CONTROL_DISCRETE_ELEMENT
+// / *DEMFEM_DE_MODEL value; COR acts with the Hertz law, NDAMP and TDAMP with
+// the linear law.
+struct DePair {
+  int32_t part_i = -1, part_j = -1;  // indices into Model::parts (part_i == part_j allowed)
+  std::optional<double> fric, fricr, frict, cor, ndamp, tdamp;
+  // The values in the ranges of DeControl::check().
+  FieldCheck check() const;
 };
 
 // *RIGIDWALL_PLANAR: an infinite plane through `point` whose normal points
@@ -168,6 +183,7 @@ struct Model {
   Domain domain;
   std::vector<Injection> injections;
   std::vector<BondDefinition> bonds;
+  std::vector<DePair> pairs;  // at most one per pair of sphere parts
   ActiveRegion active_region;
   // Ids of injected spheres start here (0: after the largest sphere id), so a
   // deck can keep them above every *NODE id.
@@ -182,6 +198,12 @@ struct Model {
   int sort_interval = 1000;
 
   Vec3 body_acceleration(double t) const;
+  // The coefficients of the contacts between parts a and b: the global
+  // ones, with those of their *DEMFEM_DE_PAIR.
+  PairCoefficients pair_coefficients(int32_t a, int32_t b) const;
+  // The pairs' parts exist and no pair is named twice; returns the index
+  // of the first offending pair and what is wrong, or -1.
+  int32_t check_pairs(std::string& what) const;
 };
 
 }  // namespace demfem

@@ -11,10 +11,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "demfem/base/status.hpp"
-#include "demfem/core/law/normal_hertz.hpp"
+#include "demfem/core/contact_model.hpp"
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/broad_phase.hpp"
 #include "demfem/coupling/convex_shape.hpp"
@@ -91,9 +92,32 @@ class DeSurfaceCoupling {
     Vec3 force, t_roll;  // on the sphere (t_roll: its rolling resistance)
     Vec3 shear, roll;    // the springs after the step
   };
-  // The contact law: adds the force and torques to sphere i and returns them.
+  // What one call works on (add_forces' views of both sides).
+  struct Step {
+    Particles& p;
+    fem::Structure& fem;
+    double t, dt;
+    Vec3 belt;           // the belt's transport velocity at t
+    double power = 0.0;  // of the forces put on the structure, for its energy balance
+  };
+  // The candidates of this step: carried over a reorder, searched again
+  // when the bounds say so. Never throws (a bad_alloc is a status).
+  Status update_candidates(Simulation& dem, const fem::Structure& fem);
+  // The closest points of sphere k's candidate segments within reach, into
+  // scratch_ / scratch_seg_, with order_ nearest first; false if none.
+  bool closest_candidates(size_t k, const Vec3& xc, double r, const std::vector<Vec3>& xn);
+  // The contacts of the segments and of the rigid shapes, by normal law.
+  template <NormalLaw L>
+  void segment_contacts(Step& s);
+  template <NormalLaw L>
+  void shape_contacts(Step& s);
+  // The contact law through the pair's ContactModel: adds the force and
+  // torques to sphere i and returns them.
+  template <NormalLaw L>
   ContactResult contact_law(Particles& p, uint32_t i, const ContactKinematics& k, const Vec3& belt, double dt,
                             HistoryIt h0, HistoryIt h1) const;
+  // The old contacts of the sphere with this id: [h0, h1) of history_.
+  std::pair<HistoryIt, HistoryIt> history_of(int64_t id) const;
   void search(const Particles& p, const fem::Structure& fem);
   void refresh_coupled(const Particles& p);
   // After a reorder, removal or injection: carries the candidates over to
@@ -128,12 +152,13 @@ class DeSurfaceCoupling {
   std::vector<ShapeRef> shapes_;
   std::vector<int32_t> surface_of_part_;  // [FE parts] index into part_force_, -1: not a surface part
   std::vector<SurfaceForce> part_force_;
-  // Contact constants per (sphere part, surface part).
+  // The contact model of each (sphere part, FE part): the spheres' DE law
+  // with the coupling's FRICS, FRICD, DAMP and SFP.
   NormalLaw law_ = NormalLaw::Linear;
-  int dem_parts_ = 0;
-  std::vector<law::HertzConstants> hertz_;  // [dem parts * fem parts]
-  std::vector<double> bulk_r_;              // [dem parts] bulk modulus (linear law: k r NORMK)
-  double normk_ = 0.01, sheark_ = 2.0 / 7.0;
+  std::vector<ContactModel> models_;  // [dem parts * fem parts]
+  ContactOptions options_;            // tangential: FRICS > 0; rolling: FRICD > 0
+  std::vector<double> bulk_;          // [dem parts] bulk modulus (linear law: k r NORMK)
+  double normk_ = 0.01;               // NORMK x SFP
   // Coupled spheres by local index (refreshed when the DEM reorders them).
   std::vector<uint32_t> coupled_;  // local indices, ascending
   int64_t seen_layout_ = -1;

@@ -1,0 +1,168 @@
+#pragma once
+// One contact model per pair of parts, after LAMMPS's GranularModel
+// (src/GRANULAR/granular_model.h): the model of a pair that can touch
+// (sphere part x sphere part, sphere part x planar wall, sphere part x FE
+// surface part) is built once, before the run, from named sub-models, and
+// all three kernels (forces.cpp's sphere-sphere and sphere-wall loops,
+// coupling.cpp's sphere-segment contacts) call the one evaluate() below.
+//
+// Sub-models (each a small unit in law/ with its reference-value tests):
+//   normal      LS-DYNA linear (NORMK) or Hertz (Y*): the template parameter
+//               of evaluate(), so the hot loop has no per-contact branch on it
+//   damping     fractions of critical (NDAMP, TDAMP; a coupling's DAMP) or,
+//               with Hertz, the restitution COR through beta
+//   tangential  spring with history, Coulomb limit FRIC
+//   rolling     EPSD2 spring, limit FRICR R* |Fn|
+//   twisting    spring-dashpot-slider, limit FRICT a |Fn|
+//   cohesion    capillary bridge (CAP: GAMMA, VOL, ANG); room for JKR/DMT
+// The kernels own the geometry (normal, overlap, levers, what moves) and the
+// history arrays; the model owns the forces, torques and elastic energy.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "demfem/base/vec3.hpp"
+#include "demfem/core/law/capillary.hpp"
+#include "demfem/core/law/normal_hertz.hpp"
+#include "demfem/core/law/normal_linear.hpp"
+#include "demfem/core/law/rolling_epsd2.hpp"
+#include "demfem/core/law/tangential_history.hpp"
+#include "demfem/core/law/twisting_sds.hpp"
+
+namespace demfem {
+
+enum class NormalLaw : int {
+  Linear = 0,  // LS-DYNA's linear spring-dashpot (*CONTROL_DISCRETE_ELEMENT)
+  Hertz = 1,   // Hertz-Mindlin with history, LIGGGHTS `model hertz tangential history`
+};
+
+// The coefficients of one pair's contact, by sub-model; fixed during a run.
+struct ContactModel {
+  // normal, linear law: Kn = k_i r_i k_j r_j / (k_i r_i + k_j r_j) NORMK
+  // (a coupling's SFP folded in).
+  double normk = 0.01;
+  // normal and damping, Hertz law: 4/3 Y*, the dashpot from beta, kt / kn and
+  // gt / gn folded per pair (law::hertz_constants; SFP folded in).
+  law::HertzConstants hertz;
+  // damping, linear law: NDAMP, TDAMP sqrt(SHEARK), SHEARK.
+  law::LinearDashpots linear;
+  double mu = 0.0;     // tangential: Coulomb coefficient (inf: no sliding)
+  double mu_r = 0.0;   // rolling: FRICR
+  double frict = 0.0;  // twisting: FRICT
+  // cohesion: capillary bridge of surface tension `gamma` (0: none), bridge
+  // volume fraction `capvol`, contact angle `capang` [degrees].
+  double gamma = 0.0, capvol = 0.0, capang = 0.0;
+
+  // The bridge's pull at contact and at a separation s > 0 (0 beyond rupture).
+  double cohesion_at_contact(double ri, double rj) const {
+    return law::capillary(ri, rj, gamma, capvol, capang).max_force;
+  }
+  double cohesion_apart(double ri, double rj, double separation) const {
+    return law::capillary(ri, rj, gamma, capvol, capang).force(separation);
+  }
+};
+
+// The optional sub-models a kernel runs, the same for every contact of one
+// call (a pair whose coefficient is 0 gets a zero force or torque from it).
+struct ContactOptions {
+  bool tangential = false;
+  bool rolling = false;
+  bool twisting = false;
+  bool capillary = false;
+};
+
+// One contact as its kernel sees it. Sphere i is the one n points to; the
+// partner j is a sphere, a wall or a surface.
+struct ContactInput {
+  Vec3 n;                         // unit normal, toward i
+  double overlap = 0.0;           // > 0 in contact
+  double r_eff = 0.0;             // R* (a wall or surface: r_i)
+  double m_eff = 0.0;             // m* (a rigid partner: m_i)
+  double vn = 0.0;                // relative normal velocity (< 0 approaching)
+  double r_i = 0.0, r_j = 0.0;    // radii (cohesion)
+  double kr_i = 0.0, kr_j = 0.0;  // linear law: bulk modulus x radius of each side (inf: rigid partner)
+  Vec3 w_rel;                     // w_i - w_j (rolling, twisting)
+};
+
+// What the model gives back: forces and torques on i (j gets the opposite).
+struct ContactForces {
+  double fn = 0.0;        // normal spring + dashpot (> 0 pushes i away), without cohesion
+  Vec3 force;             // (fn - cohesion) n + ft
+  Vec3 ft;                // tangential force (tangential on)
+  Vec3 m_roll;            // rolling torque (rolling on)
+  double m_twist = 0.0;   // twisting torque about n (twisting on)
+  double energy_n = 0.0;  // elastic energy of the normal spring (energy asked)
+  double energy_t = 0.0;  // of the tangential spring (energy asked, tangential on)
+};
+
+// The springs of one contact's history, updated in place; each is read
+// only when its sub-model is on (nullptr otherwise).
+struct ContactSprings {
+  Vec3* shear;    // tangential spring
+  Vec3* roll;     // rolling torque spring
+  double* twist;  // twist angle
+};
+
+// Evaluates one contact. `slip()` gives the slip velocity at the contact
+// point, asked only by the tangential sub-model (the kernel knows the
+// levers and what moves). Always inlined into its kernel (the compiler
+// would otherwise call it per contact), so that it is the kernel's own
+// code; allocates nothing.
+template <NormalLaw L, class Slip>
+[[gnu::always_inline]] inline ContactForces evaluate(const ContactModel& m, const ContactOptions& on,
+                                                     const ContactInput& in, Slip&& slip, ContactSprings h,
+                                                     double dt, bool energy) {
+  ContactForces out;
+  law::SpringDashpots sd;
+  double sqrt_rd = 0.0;  // sqrt(R* d): Hertz's contact radius (twisting's lever)
+  if constexpr (L == NormalLaw::Linear) {
+    sd = law::linear_contact(m.linear, law::linear_stiffness(in.kr_i, in.kr_j, m.normk), in.m_eff);
+    if (on.twisting) sqrt_rd = std::sqrt(in.r_eff * in.overlap);
+    if (energy) out.energy_n = law::LinearNormal{sd.kn, sd.gn}.energy(in.overlap);
+  } else {
+    sqrt_rd = std::sqrt(in.r_eff * in.overlap);
+    sd = law::hertz_contact(m.hertz, sqrt_rd, in.m_eff);
+    if (energy) out.energy_n = law::HertzNormal{sd.kn, sd.gn}.energy(in.overlap);
+  }
+  const double fn = sd.kn * in.overlap - sd.gn * in.vn;
+  out.fn = fn;
+  double fn_total = fn;
+  if (on.capillary) fn_total -= m.cohesion_at_contact(in.r_i, in.r_j);
+  out.force = fn_total * in.n;
+  if (on.tangential) {
+    out.ft = law::tangential_force(*h.shear, in.n, slip(), sd.kt, sd.gt, m.mu, fn, dt);
+    out.force += out.ft;
+    if (energy) out.energy_t = 0.5 * sd.kt * norm2(*h.shear);
+  }
+  if (on.rolling) out.m_roll = law::rolling_torque(*h.roll, in.n, in.w_rel, sd.kn, m.mu_r, in.r_eff, fn, dt);
+  if (on.twisting)
+    out.m_twist = law::twisting_torque(*h.twist, dot(in.w_rel, in.n), sd.kt, sd.gt, sqrt_rd, m.frict, fn, dt);
+  return out;
+}
+
+// The coefficients a pair's model is built from, resolved: the global
+// *CONTROL_DISCRETE_ELEMENT / *DEMFEM_DE_MODEL values or the pair's own
+// (*DEMFEM_DE_PAIR), or a coupling's FRICS, FRICD and DAMP.
+struct PairCoefficients {
+  double fric = 0.0;   // Coulomb (inf: no sliding)
+  double fricr = 0.0;  // rolling
+  double frict = 0.0;  // twisting
+  double ndamp = 0.0;  // linear law: normal damping, fraction of critical
+  double tdamp = 0.0;  // linear law: tangential damping, fraction of critical
+  // Hertz law: its damping, law::hertz_beta(COR) or, for a fraction of
+  // critical, damping_ratio_beta(DAMP).
+  double beta = 0.0;
+};
+
+// The Hertz beta for which the dashpots are the fraction `ratio` of critical
+// damping on the tangent stiffness, gn = 2 ratio sqrt(Sn m*) and
+// gt = 2 ratio sqrt(St m*): beta = -ratio / sqrt(5/6).
+inline double damping_ratio_beta(double ratio) { return -ratio / std::sqrt(5.0 / 6.0); }
+
+// Builds a pair's model. y_eff, g_eff: the pair's Hertz moduli; sfp scales
+// the springs (a coupling's SFP), and the dashpots with sqrt(sfp), so that
+// they keep their fraction of critical.
+ContactModel make_contact_model(const PairCoefficients& c, double normk, double sheark, double y_eff,
+                                double g_eff, double sfp = 1.0);
+
+}  // namespace demfem

@@ -1,0 +1,272 @@
+// One step of a DE-to-surface coupling: per coupled sphere, its contacts
+// with the candidate segments (one per smooth patch) and with the rigid
+// shapes, each through the pair's ContactModel, and the reactions on the
+// FE nodes.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "demfem/coupling/coupling.hpp"
+
+namespace demfem::coupling {
+namespace {
+
+// Candidates closer than this (relative to the radius) share a point: the
+// same contact seen from two segments (a shared edge or vertex).
+constexpr double kSamePointTolerance = 1e-6;
+// Normals within 15 degrees: one smooth patch (a flat surface split into
+// triangles, or a gently curved mesh), where the sphere sees one surface.
+const double kSamePatchCos = std::cos(15.0 * 3.14159265358979323846 / 180.0);
+// History goes to the new contact whose normal is within 45 degrees of the
+// old one (a sphere rolling from one segment to its neighbour keeps its spring).
+const double kHistoryCos = std::cos(45.0 * 3.14159265358979323846 / 180.0);
+
+double curve_at(const fem::Model& m, int curve, double t) {
+  return curve >= 0 ? m.curves[static_cast<size_t>(curve)].eval(t) : 0.0;
+}
+
+}  // namespace
+
+std::pair<DeSurfaceCoupling::HistoryIt, DeSurfaceCoupling::HistoryIt> DeSurfaceCoupling::history_of(
+    int64_t id) const {
+  const auto h0 = std::lower_bound(history_.begin(), history_.end(), id,
+                                   [](const History& h, int64_t v) { return h.id < v; });
+  auto h1 = h0;
+  while (h1 != history_.end() && h1->id == id) ++h1;
+  return {h0, h1};
+}
+
+template <NormalLaw L>
+DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, uint32_t i,
+                                                                const ContactKinematics& k, const Vec3& belt,
+                                                                double dt, HistoryIt h0, HistoryIt h1) const {
+  const Vec3& n = k.n;
+  const double r = p.radius[i];
+  const Vec3 vrel = p.v[i] - k.v_surface;
+  const size_t a = static_cast<size_t>(p.part[i]);
+  // The surface is a partner of infinite radius, of the inverse mass it
+  // has at the point.
+  ContactInput in;
+  in.n = n;
+  in.overlap = k.overlap;
+  in.r_eff = r;
+  in.m_eff = 1.0 / (p.inv_mass[i] + k.inv_mass_surface);
+  in.vn = dot(vrel, n);
+  in.r_i = r;
+  in.r_j = std::numeric_limits<double>::infinity();
+  in.kr_i = bulk_[a] * r;
+  in.kr_j = std::numeric_limits<double>::infinity();
+  // The belt's transport velocity counts in the slip (tangentially only: the
+  // surface itself does not move with it).
+  const Vec3 belt_t = belt - dot(belt, n) * n;
+  const Vec3 vt = vrel - in.vn * n - belt_t - k.lever * cross(p.w[i], n);
+  in.w_rel = p.w[i];
+  ContactResult res;
+  // The spring of the old contact nearest in direction, if any.
+  double best = kHistoryCos;
+  for (auto it = h0; it != h1; ++it)
+    if (dot(it->normal, n) > best) {
+      best = dot(it->normal, n);
+      res.shear = it->shear;
+      res.roll = it->roll;
+    }
+  const ContactModel& m = models_[a * surface_of_part_.size() + static_cast<size_t>(k.fem_part)];
+  const ContactForces c = evaluate<L>(
+      m, options_, in, [&] { return vt; }, {&res.shear, &res.roll, nullptr}, dt, false);
+  res.force = c.force;
+  res.t_roll = c.m_roll;
+  Vec3 torque;
+  if (options_.tangential) torque -= k.lever * cross(n, c.ft);
+  p.f[i] += res.force;
+  p.t[i] += torque + res.t_roll;
+  return res;
+}
+
+bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, const std::vector<Vec3>& xn) {
+  scratch_.clear();
+  scratch_seg_.clear();
+  for (uint32_t c = cand_.start[k]; c < cand_.start[k + 1]; ++c) {
+    const uint32_t s = cand_.segment[c];
+    const std::array<int32_t, 4>& nd = seg_node_[s];
+    const std::array<Vec3, 4> xs{xn[static_cast<size_t>(nd[0])], xn[static_cast<size_t>(nd[1])],
+                                 xn[static_cast<size_t>(nd[2])], xn[static_cast<size_t>(nd[3])]};
+    // Cheap rejections before the exact closest point: the segment's box,
+    // grown by the contact reach, must hold the centre; a triangle's plane
+    // must pass within reach.
+    const double reach = r + seg_half_t_[s];
+    const bool triangle = nd[2] == nd[3];
+    bool apart = false;
+    for (int ax = 0; ax < 3 && !apart; ++ax) {
+      const double lo = std::min({xs[0][ax], xs[1][ax], xs[2][ax], xs[3][ax]});
+      const double hi = std::max({xs[0][ax], xs[1][ax], xs[2][ax], xs[3][ax]});
+      apart = xc[ax] < lo - reach || xc[ax] > hi + reach;
+    }
+    if (apart) continue;
+    if (triangle) {
+      const Vec3 nrm = cross(xs[1] - xs[0], xs[2] - xs[0]);
+      const double nn = norm2(nrm);
+      const double height = dot(xc - xs[0], nrm);  // |nrm| times the height
+      if (height * height >= reach * reach * nn) continue;
+      // Outside an edge by s (in the plane), the point is at least
+      // sqrt(h^2 + s^2) away: reject without the exact closest point when
+      // that passes the reach (no square roots: both sides scaled by
+      // |nrm|^2 |m|^2, m the edge's in-plane outward normal times |nrm| |e|).
+      const double in_plane2 = reach * reach * nn - height * height;  // (reach^2 - h^2) |nrm|^2
+      bool outside = false;
+      for (int e = 0; e < 3 && !outside; ++e) {
+        const Vec3& p0 = xs[static_cast<size_t>(e)];
+        const Vec3 m =
+            cross(xs[static_cast<size_t>((e + 1) % 3)] - p0, nrm);  // outward for a right-handed triangle
+        const double sd = dot(xc - p0, m);                          // s |m|
+        outside = sd > 0.0 && sd * sd * nn >= in_plane2 * norm2(m);
+      }
+      if (outside) continue;
+    }
+    const ClosestPoint cp = closest_point_segment(xc, xs, triangle);
+    if (cp.distance >= reach) continue;
+    scratch_.push_back(cp);
+    scratch_seg_.push_back(s);
+  }
+  if (scratch_.empty()) return false;
+  order_.resize(scratch_.size());
+  for (uint32_t q = 0; q < order_.size(); ++q) order_[q] = q;
+  std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+    return scratch_[a].distance < scratch_[b].distance ||
+           (scratch_[a].distance == scratch_[b].distance && scratch_seg_[a] < scratch_seg_[b]);
+  });
+  return true;
+}
+
+template <NormalLaw L>
+void DeSurfaceCoupling::segment_contacts(Step& st) {
+  Particles& p = st.p;
+  const std::vector<Vec3>& xn = st.fem.positions();
+  const std::vector<Vec3>& vnode = st.fem.velocities();
+  const std::vector<Vec3>& wnode = st.fem.angular_velocities();
+  std::vector<Vec3>& fext = st.fem.external_force();
+  std::vector<Vec3>& mext = st.fem.external_moment();
+  for (size_t k = 0; k < coupled_.size(); ++k) {
+    const uint32_t i = coupled_[k];
+    const double r = p.radius[i];
+    if (!closest_candidates(k, p.x[i], r, xn)) continue;
+    const int64_t id = p.id[i];
+    const auto [h0, h1] = history_of(id);
+    accepted_.clear();
+    for (uint32_t q : order_) {
+      const ClosestPoint& cp = scratch_[q];
+      bool duplicate = false;
+      for (uint32_t q2 : accepted_)
+        duplicate = duplicate || same_patch(scratch_[q2], cp, kSamePointTolerance * r, kSamePatchCos);
+      if (duplicate) continue;
+      accepted_.push_back(q);
+      const uint32_t s = scratch_seg_[q];
+      const std::array<int32_t, 4>& nd = seg_node_[s];
+      const int nodes = nd[2] == nd[3] ? 3 : 4;
+      const Vec3 n = cp.normal;
+      const double h = seg_half_t_[s];
+      const double overlap = r + h - cp.distance;
+      const double lever = cp.distance - h;  // centre to the surface the sphere touches
+      // The surface's velocity at the point.
+      Vec3 v_surface;
+      for (int c = 0; c < nodes; ++c)
+        v_surface +=
+            cp.weight[static_cast<size_t>(c)] * vnode[static_cast<size_t>(nd[static_cast<size_t>(c)])];
+      // The dashpots see the reduced mass of the sphere and the surface at the
+      // point (1/m_s = sum of w^2 / m over its free nodes): sized by the
+      // sphere alone they overdamp light membrane nodes past the explicit
+      // limit. A rigid or fixed surface is infinitely heavy.
+      double inv_surface = 0.0;
+      for (int c = 0; c < nodes; ++c)
+        inv_surface += cp.weight[static_cast<size_t>(c)] * cp.weight[static_cast<size_t>(c)] *
+                       node_inv_mass_[static_cast<size_t>(nd[static_cast<size_t>(c)])];
+      const ContactResult res = contact_law<L>(
+          p, i, {n, overlap, lever, v_surface, inv_surface, seg_part_[s]}, st.belt, st.dt, h0, h1);
+      const Vec3& force = res.force;
+      const double fn = dot(force, n);
+      // The reaction on the segment's nodes, by the weights of the contact
+      // point; the moment the mid-plane point misses (the thickness offset of
+      // the friction force, the rolling resistance) goes to the nodes' moments.
+      const Vec3 moment = -(h * cross(n, force - fn * n) + res.t_roll);
+      for (int c = 0; c < nodes; ++c) {
+        const size_t node = static_cast<size_t>(nd[static_cast<size_t>(c)]);
+        const double w = cp.weight[static_cast<size_t>(c)];
+        fext[node] -= w * force;
+        mext[node] += w * moment;
+        st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
+      }
+      part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
+      next_history_.push_back({id, n, res.shear, res.roll});
+      ++contacts_;
+    }
+  }
+}
+
+template <NormalLaw L>
+void DeSurfaceCoupling::shape_contacts(Step& st) {
+  Particles& p = st.p;
+  const std::vector<Vec3>& xn = st.fem.positions();
+  std::vector<Vec3>& fext = st.fem.external_force();
+  std::vector<Vec3>& mext = st.fem.external_moment();
+  for (const ShapeRef& sr : shapes_) {
+    // The shape in its pose of this step.
+    const fem::RigidBody& body = st.fem.rigid_bodies()[sr.body];
+    const Vec3 bc = body.centre();
+    ConvexShape shape = sr.shape;
+    shape.centre = body.point(sr.offset);
+    const Vec3 ex = body.point(sr.ex) - bc, ey = body.point(sr.ey) - bc, ez = body.point(sr.ez) - bc;
+    shape.rotation = {Vec3{ex.x, ey.x, ez.x}, Vec3{ex.y, ey.y, ez.y}, Vec3{ex.z, ey.z, ez.z}};
+    const Vec3 vb = body.velocity(), wb = body.angular_velocity();
+    SurfaceForce& on_part = part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(sr.part)])];
+    for (uint32_t i : coupled_) {
+      const double r = p.radius[i];
+      const double reach = r + sr.bound;
+      if (norm2(p.x[i] - shape.centre) >= reach * reach) continue;
+      const ShapeContact c = sphere_shape_contact(p.x[i], r, shape);
+      if (!c.touching) continue;
+      const Vec3 v_surface = vb + cross(wb, c.point - bc);
+      const int64_t id = p.id[i];
+      const auto [h0, h1] = history_of(id);
+      const ContactResult res = contact_law<L>(
+          p, i, {c.normal, c.depth, r - c.depth, v_surface, 0.0, sr.part}, st.belt, st.dt, h0, h1);
+      // The reaction at the contact point, carried to the body through one
+      // of its nodes with the moment that moves it there; the rolling
+      // resistance's reaction as a moment.
+      fext[sr.node] -= res.force;
+      mext[sr.node] += cross(c.point - xn[sr.node], -res.force) - res.t_roll;
+      st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
+      on_part.force -= res.force;
+      next_history_.push_back({id, c.normal, res.shear, res.roll});
+      ++contacts_;
+    }
+  }
+}
+
+Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
+  const double t = dem.time(), dt = dem.dt();
+  for (SurfaceForce& f : part_force_) f.force = {};
+  contacts_ = 0;
+  if (t < def_.birth || t > def_.death || (seg_node_.empty() && shapes_.empty())) return Status::Ok;
+  if (const Status s = update_candidates(dem, fem); s != Status::Ok) return s;
+  const fem::Model& fm = fem.model();
+  Step st{dem.particles_for_coupling(),
+          fem,
+          t,
+          dt,
+          {curve_at(fm, def_.lcvx, t), curve_at(fm, def_.lcvy, t), curve_at(fm, def_.lcvz, t)}};
+  next_history_.clear();
+  if (law_ == NormalLaw::Hertz) {
+    segment_contacts<NormalLaw::Hertz>(st);
+    shape_contacts<NormalLaw::Hertz>(st);
+  } else {
+    segment_contacts<NormalLaw::Linear>(st);
+    shape_contacts<NormalLaw::Linear>(st);
+  }
+  // The new history, by sphere id for the lookups of the next call.
+  std::sort(next_history_.begin(), next_history_.end(),
+            [](const History& x, const History& y) { return x.id < y.id; });
+  history_.swap(next_history_);
+  fem.add_external_work(0.5 * dt * st.power);
+  return Status::Ok;
+}
+
+}  // namespace demfem::coupling
