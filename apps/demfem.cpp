@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   }
   if (out_dir.empty()) out_dir = demfem::io::default_output_dir(deck_path);
 
-  demfem::io::Deck deck;
+  demfem::world::WorldModel deck;
   try {
     deck = demfem::io::read_deck(deck_path);
   } catch (const demfem::Error& e) {

@@ -9,7 +9,12 @@ configure_file(demfem.map.in ${CMAKE_CURRENT_BINARY_DIR}/demfem.map @ONLY)
 
 add_library(demfem_capi SHARED
   src/errors.cpp
-  src/build.cpp
+  src/building.cpp
+  src/world_calls.cpp
+  src/model_calls.cpp
+  src/source_calls.cpp
+  src/fe_calls.cpp
+  src/surface_calls.cpp
   src/run.cpp
   src/data.cpp
 )
@@ -18,7 +23,7 @@ target_include_directories(demfem_capi PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(demfem_capi PRIVATE demfem::io demfem::coupling demfem::core demfem::fem)
+target_link_libraries(demfem_capi PRIVATE demfem::io demfem::world demfem::coupling demfem::core demfem::fem)
 target_compile_definitions(demfem_capi PRIVATE DEMFEM_BUILDING_LIBRARY)
 # -g: abidw reads the public types from the debug information (the ABI check).
 target_compile_options(demfem_capi PRIVATE -g)

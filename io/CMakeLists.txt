@@ -12,9 +12,9 @@ add_library(demfem_io
   src/states_h5.cpp
   src/summary.cpp
   src/run_case.cpp
-  src/world.cpp
+  src/output_files.cpp
 )
 add_library(demfem::io ALIAS demfem_io)
 target_include_directories(demfem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(demfem_io PUBLIC demfem::core demfem::fem demfem::coupling PRIVATE HDF5::HDF5)
+target_link_libraries(demfem_io PUBLIC demfem::world demfem::core demfem::fem demfem::coupling PRIVATE HDF5::HDF5)
 demfem_warnings(demfem_io)

@@ -73,7 +73,7 @@ demfem_status demfem_particle_count(const demfem_world* c_world, int64_t* count)
   return guard(world, "demfem_particle_count", [&] {
     need_world(world);
     need(count, "count");
-    *count = static_cast<int64_t>(world->world ? world->world->dem().size() : world->deck.particles.size());
+    *count = static_cast<int64_t>(world->world ? world->world->dem().size() : world->model.spheres.size());
   });
 }
 
@@ -81,7 +81,7 @@ demfem_status demfem_particles_get(const demfem_world* c_world, int32_t field, i
                                    double* out, int64_t stride) {
   auto* world = handle(c_world);
   return guard(world, "demfem_particles_get", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     const int comps = components(field);
     if (field == DEMFEM_FIELD_ID)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT, "ids are integers: read them with demfem_particles_get_ids");
@@ -122,7 +122,7 @@ demfem_status demfem_particles_get_ids(const demfem_world* c_world, int64_t firs
                                        int64_t* out) {
   auto* world = handle(c_world);
   return guard(world, "demfem_particles_get_ids", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     const Particles& p = w.dem().particles();
     need_rows(first, count, p.size(), 1, 1);
     if (count == 0) return;
@@ -135,7 +135,7 @@ demfem_status demfem_particles_set(demfem_world* c_world, int32_t field, int64_t
                                    const double* in, int64_t stride) {
   auto* world = handle(c_world);
   return guard(world, "demfem_particles_set", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     if (field != DEMFEM_FIELD_POSITION && field != DEMFEM_FIELD_VELOCITY &&
         field != DEMFEM_FIELD_ANGULAR_VELOCITY)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT,
@@ -169,7 +169,7 @@ demfem_status demfem_particles_set(demfem_world* c_world, int32_t field, int64_t
 demfem_status demfem_particles_view(const demfem_world* c_world, int32_t field, demfem_view* view) {
   auto* world = handle(c_world);
   return guard(world, "demfem_particles_view", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(view, "view");
     components(field);
     const Particles& p = w.dem().particles();
@@ -205,7 +205,7 @@ demfem_status demfem_fe_node_count(const demfem_world* c_world, int64_t* count) 
     need_world(world);
     need(count, "count");
     const fem::Structure* fe = world->world ? world->world->fem() : nullptr;
-    *count = static_cast<int64_t>(world->world ? (fe ? fe->nodes() : 0) : world->deck.fem.nodes());
+    *count = static_cast<int64_t>(world->world ? (fe ? fe->nodes() : 0) : world->model.fem.nodes());
   });
 }
 
@@ -213,7 +213,7 @@ demfem_status demfem_fe_nodes_get(const demfem_world* c_world, int32_t field, in
                                   double* out, int64_t stride) {
   auto* world = handle(c_world);
   return guard(world, "demfem_fe_nodes_get", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     const int comps = components(field);
     if (field == DEMFEM_FIELD_ID)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT, "ids are integers: read them with demfem_fe_nodes_get_ids");
@@ -248,7 +248,7 @@ demfem_status demfem_fe_nodes_get_ids(const demfem_world* c_world, int64_t first
                                       int64_t* out) {
   auto* world = handle(c_world);
   return guard(world, "demfem_fe_nodes_get_ids", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     const fem::Structure* fe = w.fem();
     need_rows(first, count, fe ? fe->nodes() : 0, 1, 1);
     if (count == 0) return;
@@ -260,7 +260,7 @@ demfem_status demfem_fe_nodes_get_ids(const demfem_world* c_world, int64_t first
 demfem_status demfem_fe_nodes_view(const demfem_world* c_world, int32_t field, demfem_view* view) {
   auto* world = handle(c_world);
   return guard(world, "demfem_fe_nodes_view", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(view, "view");
     components(field);
     const fem::Structure* fe = w.fem();

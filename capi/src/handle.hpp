@@ -1,8 +1,8 @@
 #pragma once
-// What sits behind the opaque demfem_world: the model being built (a deck
-// and the host surfaces and couplings added by calls), then the running
-// io::World; the value ids; and the guard every entry point runs its body
-// in, so that no exception leaves the library.
+// What sits behind the opaque demfem_world: the world::WorldModel being
+// built (a deck, and what calls add), then the running world::World and its
+// open output files; the value ids; and the guard every entry point runs its
+// body in, so that no exception leaves the library.
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -12,7 +12,8 @@
 
 #include "demfem/demfem.h"
 #include "demfem/io/deck.hpp"
-#include "demfem/io/world.hpp"
+#include "demfem/io/output.hpp"
+#include "demfem/world/world.hpp"
 
 namespace demfem::capi {
 
@@ -20,15 +21,22 @@ namespace demfem::capi {
 // handle is only ever cast to and from a Handle, so the library's debug
 // information (what the ABI check reads) shows it as the opaque type the
 // header declares, and none of the engine's types leak into the ABI.
+// A coupling added by calls: its spheres are a part (-1: all), resolved to
+// the part indices when the world is initialized (parts may come later).
+struct CouplingSpec {
+  int32_t sphere_part = -1;
+  coupling::CouplingDefinition coupling;
+};
+
 struct Handle {
-  uint16_t serial = 0;  // this world's generation, in every id it hands out
-  io::Deck deck;
+  uint16_t serial = 0;      // this world's generation, in every id it hands out
+  world::WorldModel model;  // the building phase
   bool deck_loaded = false;
-  std::vector<io::HostSurfaceSpec> hosts;
-  std::vector<io::CouplingSpec> couplings;
+  std::vector<CouplingSpec> couplings;
   std::vector<double> fe_thickness;  // [FE parts] the section thickness of parts added by calls
   coupling::BroadPhaseKind broad_phase = coupling::BroadPhaseKind::FclTree;
-  std::unique_ptr<io::World> world;  // set by initialize: the running phase
+  std::unique_ptr<world::World> world;      // set by initialize: the running phase
+  std::unique_ptr<io::OutputFiles> output;  // demfem_output_open
   demfem_host_callback callback = nullptr;
   void* callback_user = nullptr;
   std::vector<double> cb_forces, cb_x, cb_v;  // scratch of the callback exchange
@@ -100,14 +108,14 @@ inline void need_building(const Handle* w) {
   if (w->locked) fail(DEMFEM_STATUS_LOCKED, "the world is locked during a host callback");
   if (w->world) fail(DEMFEM_STATUS_WRONG_PHASE, "the world is running (demfem_world_initialize was called)");
 }
-inline io::World& need_running(const Handle* w) {
+inline world::World& need_running(const Handle* w) {
   need_world(w);
   if (!w->world)
     fail(DEMFEM_STATUS_WRONG_PHASE, "the world is still being built: call demfem_world_initialize");
   return *w->world;
 }
-inline io::World& need_running_unlocked(Handle* w) {
-  io::World& world = need_running(w);
+inline world::World& need_running_unlocked(Handle* w) {
+  world::World& world = need_running(w);
   if (w->locked) fail(DEMFEM_STATUS_LOCKED, "the world is locked during a host callback");
   return world;
 }

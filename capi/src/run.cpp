@@ -11,7 +11,7 @@ namespace {
 
 // World's before-step hook: asks the host, surface by surface, where its
 // nodes will be at t + dt, handing it the forces of the last step.
-Status ask_host(void* user, io::World& world, double dt) {
+Status ask_host(void* user, world::World& world, double dt) {
   Handle* w = static_cast<Handle*>(user);
   for (size_t s = 0; s < world.host_surfaces(); ++s) {
     const size_t n = world.host_nodes(s);
@@ -38,17 +38,17 @@ Status ask_host(void* user, io::World& world, double dt) {
   return Status::Ok;
 }
 
-void step_or_fail(io::World& world, bool energy) {
+void step_or_fail(world::World& world, bool energy) {
   const Status s = world.step(energy);
   if (s != Status::Ok) fail(to_c(s), world.last_error());
 }
 
 size_t host_index(const Handle* w, demfem_id surface) {
-  return index_of(w, surface, Kind::HostSurface, w->world ? w->world->host_surfaces() : w->hosts.size(),
+  return index_of(w, surface, Kind::HostSurface, w->world ? w->world->host_surfaces() : w->model.hosts.size(),
                   "surface");
 }
 
-void need_node_count(const io::World& world, size_t s, int64_t count) {
+void need_node_count(const world::World& world, size_t s, int64_t count) {
   if (count != static_cast<int64_t>(world.host_nodes(s)))
     fail(DEMFEM_STATUS_INVALID_ARGUMENT, "count is " + std::to_string(count) + ", the surface has " +
                                              std::to_string(world.host_nodes(s)) + " nodes");
@@ -67,19 +67,25 @@ demfem_status demfem_world_initialize(demfem_world* c_world) {
   return guard(world, "demfem_world_initialize", [&] {
     need_building(world);
     // A copy: on failure the world stays in the building phase with its model.
-    world->world =
-        std::make_unique<io::World>(world->deck, world->hosts, world->couplings, world->broad_phase);
+    world::WorldModel model = world->model;
+    // The couplings added by calls: their spheres are the parts they name,
+    // those injected later included.
+    for (const CouplingSpec& c : world->couplings) {
+      model.couplings.push_back(c.coupling);
+      model.couplings.back().sphere_parts = world::sphere_parts(model.dem.parts.size(), c.sphere_part);
+    }
+    world->world = std::make_unique<world::World>(std::move(model), world->broad_phase);
     if (world->callback) world->world->set_before_step(ask_host, world);
     // The model now lives in the engine.
-    world->deck = io::Deck{};
-    world->hosts.clear();
+    world->model = world::WorldModel{};
+    world->couplings.clear();
   });
 }
 
 demfem_status demfem_world_step(demfem_world* c_world, int64_t steps) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_step", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     need_count(steps, "steps");
     // The last step sums the contacts' elastic energy, so demfem_world_stats has it.
     for (int64_t k = 0; k < steps; ++k) step_or_fail(w, k + 1 == steps);
@@ -90,7 +96,7 @@ demfem_status demfem_world_step_to(demfem_world* c_world, double time, int64_t* 
   auto* world = handle(c_world);
   if (steps_taken) *steps_taken = 0;
   return guard(world, "demfem_world_step_to", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     need_finite(time, "time");
     while (w.time() < time - 1e-9 * w.dt()) {
       const bool last = w.time() + w.dt() >= time - 1e-9 * w.dt();
@@ -103,7 +109,7 @@ demfem_status demfem_world_step_to(demfem_world* c_world, double time, int64_t* 
 demfem_status demfem_world_run(demfem_world* c_world, const char* out_dir) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_run", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     need(out_dir, "out_dir");
     io::RunOptions opt;
     opt.out_dir = out_dir;
@@ -115,7 +121,7 @@ demfem_status demfem_world_run(demfem_world* c_world, const char* out_dir) {
 demfem_status demfem_world_time(const demfem_world* c_world, double* time) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_time", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(time, "time");
     *time = w.time();
   });
@@ -124,7 +130,7 @@ demfem_status demfem_world_time(const demfem_world* c_world, double* time) {
 demfem_status demfem_world_time_step(const demfem_world* c_world, double* dt) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_time_step", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(dt, "dt");
     *dt = w.dt();
   });
@@ -133,7 +139,7 @@ demfem_status demfem_world_time_step(const demfem_world* c_world, double* dt) {
 demfem_status demfem_world_steps(const demfem_world* c_world, int64_t* steps) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_steps", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(steps, "steps");
     *steps = w.steps();
   });
@@ -142,7 +148,7 @@ demfem_status demfem_world_steps(const demfem_world* c_world, int64_t* steps) {
 demfem_status demfem_world_stats(const demfem_world* c_world, demfem_stats* stats) {
   auto* world = handle(c_world);
   return guard(world, "demfem_world_stats", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     need(stats, "stats");
     if (stats->size < static_cast<int64_t>(sizeof(int64_t)) ||
         stats->size > static_cast<int64_t>(sizeof(demfem_stats)))
@@ -179,7 +185,7 @@ demfem_status demfem_host_surface_set_state(demfem_world* c_world, demfem_id sur
                                             const double* positions, const double* velocities) {
   auto* world = handle(c_world);
   return guard(world, "demfem_host_surface_set_state", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     const size_t s = host_index(world, surface);
     need_node_count(w, s, count);
     need(positions, "positions");
@@ -192,7 +198,7 @@ demfem_status demfem_world_advance(demfem_world* c_world, double host_dt, int64_
   auto* world = handle(c_world);
   if (substeps) *substeps = 0;
   return guard(world, "demfem_world_advance", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     int64_t n = 0;
     const Status st = w.advance(host_dt, n);
     if (substeps) *substeps = n;
@@ -204,7 +210,7 @@ demfem_status demfem_host_surface_forces(const demfem_world* c_world, demfem_id 
                                          double* forces, double* moments) {
   auto* world = handle(c_world);
   return guard(world, "demfem_host_surface_forces", [&] {
-    const io::World& w = need_running(world);
+    const world::World& w = need_running(world);
     const size_t s = host_index(world, surface);
     need_node_count(w, s, count);
     need(forces, "forces");
@@ -227,28 +233,29 @@ demfem_status demfem_world_set_host_callback(demfem_world* c_world, demfem_host_
 demfem_status demfem_output_open(demfem_world* c_world, const char* out_dir) {
   auto* world = handle(c_world);
   return guard(world, "demfem_output_open", [&] {
-    io::World& w = need_running_unlocked(world);
+    world::World& w = need_running_unlocked(world);
     need(out_dir, "out_dir");
-    w.close_output();
-    w.open_output(out_dir);
-    w.write_output(true, true);
+    // Closing writes the XDMF index: if that fails, the files are let go all the same.
+    if (std::unique_ptr<io::OutputFiles> old = std::move(world->output)) old->close();
+    world->output = std::make_unique<io::OutputFiles>(w, out_dir);
+    world->output->write(w, {true, true});
   });
 }
 
 demfem_status demfem_output_write(demfem_world* c_world) {
   auto* world = handle(c_world);
   return guard(world, "demfem_output_write", [&] {
-    io::World& w = need_running_unlocked(world);
-    if (!w.output_open()) fail(DEMFEM_STATUS_WRONG_PHASE, "no output is open: call demfem_output_open first");
-    w.write_output(true, true);
+    world::World& w = need_running_unlocked(world);
+    if (!world->output) fail(DEMFEM_STATUS_WRONG_PHASE, "no output is open: call demfem_output_open first");
+    world->output->write(w, {true, true});
   });
 }
 
 demfem_status demfem_output_close(demfem_world* c_world) {
   auto* world = handle(c_world);
   return guard(world, "demfem_output_close", [&] {
-    io::World& w = need_running_unlocked(world);
-    w.close_output();
+    need_running_unlocked(world);
+    if (std::unique_ptr<io::OutputFiles> old = std::move(world->output)) old->close();
   });
 }
 

@@ -15,7 +15,8 @@ double RandomStream::normal() {
   return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * v);
 }
 
-Injector::Injector(const Model& model, size_t index) : index_(index), rng_(model.injections[index].seed) {
+Injector::Injector(const Model& model, size_t index, const Loading& loading)
+    : index_(index), rng_(model.injections[index].seed) {
   const Injection& in = model.injections[index];
   const std::string what = "*DEFINE_DE_INJECTION " + std::to_string(index + 1) + ": ";
   auto invalid = [&](const std::string& msg) { throw Error(Status::InvalidInput, what + msg); };
@@ -34,7 +35,7 @@ Injector::Injector(const Model& model, size_t index) : index_(index), rng_(model
   // diameter (at the injection speed, or falling under the gravity of TBEG):
   // the mass put in then lags the rate by a quarter of that at most, and a
   // new sphere finds the room the last ones left.
-  const double d = 2.0 * in.r_max, v = norm(in.velocity), g = norm(model.body_acceleration(in.t_begin));
+  const double d = 2.0 * in.r_max, v = norm(in.velocity), g = norm(loading.body_acceleration(in.t_begin));
   double clear = 0.0;
   if (g > 0.0)
     clear = (-v + std::sqrt(v * v + 2.0 * g * d)) / g;

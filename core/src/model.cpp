@@ -38,15 +38,6 @@ FieldCheck DePair::check() const {
   return cor ? restitution(*cor) : std::nullopt;
 }
 
-Vec3 Model::body_acceleration(double t) const {
-  Vec3 g;
-  for (const BodyLoad& load : body_loads) {
-    const double value = load.scale * (load.curve >= 0 ? curves[load.curve].eval(t) : 1.0);
-    g[load.axis] -= value;  // LS-DYNA: a positive body load pulls toward -axis
-  }
-  return g;
-}
-
 PairCoefficients Model::pair_coefficients(int32_t a, int32_t b) const {
   PairCoefficients c;
   double cor = de.cor;

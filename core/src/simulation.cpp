@@ -19,12 +19,12 @@ constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 
 }  // namespace
 
-Simulation::Simulation(Model model, Particles particles)
-    : model_(std::move(model)), p_(std::move(particles)) {
+Simulation::Simulation(Model model, Particles particles, Loading loading, TimeControl time)
+    : model_(std::move(model)), loading_(std::move(loading)), time_control_(time), p_(std::move(particles)) {
   validate();
   cp_ = ContactParameters::from(model_);
   rotations_ = cp_.tangential || cp_.rolling || cp_.twisting;
-  for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k);
+  for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k, loading_);
   if (!model_.bonds.empty()) {
     bonds_.form(model_, p_);
     nl_.excluded = &bonds_.intact_pairs();
@@ -60,7 +60,7 @@ Simulation::Simulation(Model model, Particles particles)
   }
   rebuild(true);
   if (injectors_.empty()) {
-    dt_ = stable_time_step(model_, cp_, p_);
+    dt_ = stable_time_step(model_, cp_, p_, time_control_, loading_.body_acceleration(0.0));
   } else {
     // The smallest sphere of each injection, at its speed, limits the step too.
     Particles probe = p_;
@@ -70,13 +70,13 @@ Simulation::Simulation(Model model, Particles particles)
       const double m = sphere_mass(in.r_min, rho);
       probe.add(0, in.part, in.r_min, m, 0.0, in.centre, in.velocity);
     }
-    dt_ = stable_time_step(model_, cp_, probe);
+    dt_ = stable_time_step(model_, cp_, probe, time_control_, loading_.body_acceleration(0.0));
   }
-  if (!bonds_.empty() && model_.time.dtinit <= 0.0)
-    dt_ = std::min(dt_, model_.time.tssfac * bonds_.stable_time_step(p_));
+  if (!bonds_.empty() && time_control_.dtinit <= 0.0)
+    dt_ = std::min(dt_, time_control_.tssfac * bonds_.stable_time_step(p_));
   if (!(dt_ > 0.0) || !std::isfinite(dt_)) {
-    if (p_.size() == 0 && model_.time.dtinit <= 0.0)
-      dt_ = model_.time.end_time > 0 ? model_.time.end_time : 1.0;
+    if (p_.size() == 0 && time_control_.dtinit <= 0.0)
+      dt_ = time_control_.end_time > 0 ? time_control_.end_time : 1.0;
     else
       throw Error(Status::InvalidInput,
                   "could not determine a positive time step; set DTINIT in *CONTROL_TIMESTEP");
@@ -98,6 +98,12 @@ void Simulation::validate() const {
   if (FieldCheck e = model_.de.check())
     throw Error(Status::InvalidInput,
                 "*CONTROL_DISCRETE_ELEMENT / *DEMFEM_DE_MODEL: " + e->field + " " + e->rule);
+  if (FieldCheck e = time_control_.check())
+    throw Error(Status::InvalidInput,
+                "*CONTROL_TERMINATION / *CONTROL_TIMESTEP: " + e->field + " " + e->rule);
+  for (const BodyLoad& b : loading_.body_loads)
+    if (b.axis < 0 || b.axis > 2 || !loading_.has_curve(b.curve) || !std::isfinite(b.scale))
+      throw Error(Status::InvalidInput, "*LOAD_BODY: an axis, curve or scale is not valid");
   std::string what;
   if (const int32_t k = model_.check_pairs(what); k >= 0)
     throw Error(Status::InvalidInput, "*DEMFEM_DE_PAIR " + std::to_string(k + 1) + ": " + what);
@@ -203,7 +209,7 @@ void Simulation::rebuild(bool force_sort) {
 
 void Simulation::compute_forces(bool energy) {
   // f and t were zeroed by the kick-drift pass (or the constructor).
-  gravity_ = model_.body_acceleration(time_);
+  gravity_ = loading_.body_acceleration(time_);
   last_ = pair_forces(cp_, p_, nl_, dt_, energy);
   last_wall_ = model_.walls.empty() ? ForceStats{} : wall_forces(cp_, model_.walls, p_, wc_, dt_, energy);
   if (!bonds_.empty()) {
@@ -303,7 +309,7 @@ bool Simulation::inject() {
   // the injection velocity: their leapfrog velocity closes to it at t + dt
   // under the body load (they touch nothing).
   const double t = time_ + dt_;
-  const Vec3 g = model_.body_acceleration(t);
+  const Vec3 g = loading_.body_acceleration(t);
   bool any = false;
   for (Injector& inj : injectors_) {
     const size_t before = p_.size();

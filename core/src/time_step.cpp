@@ -15,7 +15,7 @@ double hertz_contact_time(double m_eff, double r_eff, double y_eff, double v) {
 
 namespace {
 
-double impact_speed(const Model& model, const Particles& p) {
+double impact_speed(const Model& model, const Particles& p, const Vec3& g) {
   double vmax2 = 0.0;
   Vec3 lo = p.x.empty() ? Vec3{} : p.x[0], hi = lo;
   for (size_t i = 0; i < p.size(); ++i) {
@@ -26,7 +26,6 @@ double impact_speed(const Model& model, const Particles& p) {
     }
   }
   double v = 2.0 * std::sqrt(vmax2);
-  const Vec3 g = model.body_acceleration(0.0);
   const double gmag = norm(g);
   if (gmag > 0.0) {
     Vec3 extent = hi - lo;
@@ -47,7 +46,8 @@ double impact_speed(const Model& model, const Particles& p) {
 
 }  // namespace
 
-double shortest_contact_time(const Model& model, const ContactParameters& cp, const Particles& p) {
+double shortest_contact_time(const Model& model, const ContactParameters& cp, const Particles& p,
+                             const Vec3& gravity) {
   const size_t n = p.size();
   if (n == 0) return std::numeric_limits<double>::infinity();
   const int np = cp.parts;
@@ -78,7 +78,7 @@ double shortest_contact_time(const Model& model, const ContactParameters& cp, co
       }
     return tmin;
   }
-  const double v = impact_speed(model, p);
+  const double v = impact_speed(model, p, gravity);
   for (size_t i = 0; i < n; ++i) {
     const int a = p.part[i];
     // identical sphere, then a rigid-ish half-space of the same material
@@ -97,9 +97,10 @@ double shortest_contact_time(const Model& model, const ContactParameters& cp, co
   return tmin;
 }
 
-double stable_time_step(const Model& model, const ContactParameters& cp, const Particles& p) {
-  if (model.time.dtinit > 0.0) return model.time.dtinit;
-  return model.time.tssfac * shortest_contact_time(model, cp, p) / kStepsPerContact;
+double stable_time_step(const Model& model, const ContactParameters& cp, const Particles& p,
+                        const TimeControl& time, const Vec3& gravity) {
+  if (time.dtinit > 0.0) return time.dtinit;
+  return time.tssfac * shortest_contact_time(model, cp, p, gravity) / kStepsPerContact;
 }
 
 }  // namespace demfem

@@ -24,7 +24,7 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   std::sort(def_.spheres.begin(), def_.spheres.end());
   std::sort(def_.sphere_parts.begin(), def_.sphere_parts.end());
   for (int c : {def_.lcvx, def_.lcvy, def_.lcvz})
-    if (c < -1 || c >= static_cast<int>(fm.curves.size()))
+    if (!fem.loading().has_curve(c))
       throw Error(Status::InvalidInput, what + ": a belt velocity curve is not defined");
   // The segments of the surface parts.
   surface_of_part_.assign(fm.parts.size(), -1);
@@ -152,7 +152,7 @@ double DeSurfaceCoupling::stable_time_step(const Simulation& dem) const {
   }
   if (!(omega2 > 0.0)) return std::numeric_limits<double>::infinity();
   const double z = def_.damp;
-  return dem.model().time.tssfac * 0.5 * 2.0 * (std::sqrt(1.0 + z * z) - z) / std::sqrt(omega2);
+  return dem.time_control().tssfac * 0.5 * 2.0 * (std::sqrt(1.0 + z * z) - z) / std::sqrt(omega2);
 }
 
 bool DeSurfaceCoupling::coupled(const Particles& p, size_t i) const {

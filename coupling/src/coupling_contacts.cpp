@@ -21,9 +21,7 @@ const double kSamePatchCos = std::cos(15.0 * 3.14159265358979323846 / 180.0);
 // old one (a sphere rolling from one segment to its neighbour keeps its spring).
 const double kHistoryCos = std::cos(45.0 * 3.14159265358979323846 / 180.0);
 
-double curve_at(const fem::Model& m, int curve, double t) {
-  return curve >= 0 ? m.curves[static_cast<size_t>(curve)].eval(t) : 0.0;
-}
+double curve_at(const Loading& l, int curve, double t) { return l.curve_value(curve, t, 0.0); }
 
 }  // namespace
 
@@ -247,7 +245,7 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   contacts_ = 0;
   if (t < def_.birth || t > def_.death || (seg_node_.empty() && shapes_.empty())) return Status::Ok;
   if (const Status s = update_candidates(dem, fem); s != Status::Ok) return s;
-  const fem::Model& fm = fem.model();
+  const Loading& fm = fem.loading();
   Step st{dem.particles_for_coupling(),
           fem,
           t,

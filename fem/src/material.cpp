@@ -29,4 +29,17 @@ unsigned axis_mask(int code) {
   }
 }
 
+FieldCheck Material::check() const {
+  if (kind != MaterialKind::Null)
+    if (FieldCheck e = rule::positive("RO", density)) return e;
+  if (kind == MaterialKind::Viscoelastic) {
+    if (FieldCheck e = rule::first({rule::positive("BULK", bulk), rule::positive("G0", g0)})) return e;
+    if (!(gi >= 0.0 && gi <= g0)) return FieldError{"GI", "must lie in [0, G0]"};
+    return rule::not_negative("BETA", beta);
+  }
+  if (FieldCheck e = rule::positive("E", youngs)) return e;
+  if (!(poisson > -1.0 && poisson < 0.5)) return FieldError{"PR", "must lie in (-1, 0.5)"};
+  return std::nullopt;
+}
+
 }  // namespace demfem::fem

@@ -62,16 +62,7 @@ int32_t Model::part_index(int64_t id) const {
   return -1;
 }
 
-Vec3 Model::body_acceleration(double t) const {
-  Vec3 a;
-  for (const BodyAcceleration& b : body_loads) {
-    const double c = b.curve >= 0 ? curves[static_cast<size_t>(b.curve)].eval(t) : 1.0;
-    a[b.axis] -= b.scale * c;
-  }
-  return a;
-}
-
-void Model::validate() const {
+void Model::validate(const Loading& loading) const {
   const size_t n = node_id.size();
   if (x0.size() != n || v0.size() != n || w0.size() != n)
     invalid("FE model: the node arrays differ in length");
@@ -112,8 +103,7 @@ void Model::validate() const {
     if (node < 0 || node >= static_cast<int32_t>(n)) invalid(std::string(what) + " refers to a missing node");
   };
   auto check_curve = [&](int c, const char* what) {
-    if (c < -1 || c >= static_cast<int>(curves.size()))
-      invalid(std::string(what) + " refers to a missing curve");
+    if (!loading.has_curve(c)) invalid(std::string(what) + " refers to a missing curve");
   };
   for (const NodeConstraint& c : constraints) check_node(c.node, "*BOUNDARY_SPC");
   for (const PointLoad& l : point_loads) {
@@ -138,7 +128,7 @@ void Model::validate() const {
     if (!valid_dof(m.dof)) invalid("*BOUNDARY_PRESCRIBED_MOTION: DOF must be 1-3 or 5-7");
     if (m.vad < 0 || m.vad > 2) invalid("*BOUNDARY_PRESCRIBED_MOTION: VAD must be 0, 1 or 2");
   }
-  for (const BodyAcceleration& b : body_loads) check_curve(b.curve, "*LOAD_BODY");
+  for (const BodyLoad& b : loading.body_loads) check_curve(b.curve, "*LOAD_BODY");
   for (const RigidShape& sh : shapes) {
     if (sh.part < 0 || sh.part >= static_cast<int32_t>(parts.size()) ||
         materials[static_cast<size_t>(parts[static_cast<size_t>(sh.part)].material)].kind !=
@@ -156,7 +146,6 @@ void Model::validate() const {
   }
   check_curve(damping.curve, "*DAMPING_GLOBAL");
   if (damping.value < 0.0) invalid("*DAMPING_GLOBAL: VALDMP must not be negative");
-  if (!(tssfac > 0.0 && tssfac <= 1.0)) invalid("*CONTROL_TIMESTEP: TSSFAC must lie in (0, 1]");
 }
 
 }  // namespace demfem::fem

@@ -11,9 +11,7 @@ namespace {
 
 std::string node_name(const Model& m, size_t i) { return "node " + std::to_string(m.node_id[i]); }
 
-double curve_value(const Model& m, int curve, double t) {
-  return curve >= 0 ? m.curves[static_cast<size_t>(curve)].eval(t) : 1.0;
-}
+double curve_value(const Loading& l, int curve, double t) { return l.curve_value(curve, t, 1.0); }
 
 // LS-DYNA dof 1-3 / 5-7 -> (rotation?, axis).
 int dof_axis(int dof) { return dof <= 3 ? dof - 1 : dof - 5; }
@@ -25,7 +23,7 @@ bool active(const PrescribedMotion& pm, double t) { return t >= pm.birth && t <=
 // VAD 0 the curve at mid-step, VAD 2 the secant of the displacement (so the
 // position follows the curve exactly), VAD 1 the current value kicked by
 // the curve's acceleration.
-double prescribed_velocity(const Model& m, const PrescribedMotion& pm, double t, double kick, double dt,
+double prescribed_velocity(const Loading& m, const PrescribedMotion& pm, double t, double kick, double dt,
                            double current) {
   switch (pm.vad) {
     case 0:
@@ -39,8 +37,11 @@ double prescribed_velocity(const Model& m, const PrescribedMotion& pm, double t,
 
 }  // namespace
 
-Structure::Structure(Model model) : model_(std::move(model)) {
-  model_.validate();
+Structure::Structure(Model model, Loading loading, double tssfac)
+    : model_(std::move(model)), loading_(std::move(loading)), tssfac_(tssfac) {
+  model_.validate(loading_);
+  if (!(tssfac_ > 0.0 && tssfac_ <= 1.0))
+    throw Error(Status::InvalidInput, "*CONTROL_TIMESTEP: TSSFAC must lie in (0, 1]");
   const size_t n = model_.nodes();
   x_ = model_.x0;
   v_ = model_.v0;
@@ -183,7 +184,7 @@ double Structure::stable_time_step() const {
   double dt = std::numeric_limits<double>::infinity();
   for (const MembraneBlock& b : membranes_) dt = std::min(dt, b.stable_time_step(x_.data()));
   for (const ShellBlock& b : shells_) dt = std::min(dt, b.stable_time_step(x_.data()));
-  return model_.tssfac * dt;
+  return tssfac_ * dt;
 }
 
 Status Structure::fail(Status s, std::string msg) {
@@ -231,7 +232,7 @@ Status Structure::step() {
   const double t = time_;
   const double kick = started_ ? dt_ : 0.5 * dt_;
   const size_t n = x_.size();
-  const double damping = model_.damping.value * curve_value(model_, model_.damping.curve, t);
+  const double damping = model_.damping.value * curve_value(loading_, model_.damping.curve, t);
   // Mass-proportional damping taken implicitly: v' = ((1 - c) v + kick a) / (1 + c).
   const double c_damp = 0.5 * damping * kick;
   double constraint_work = 0.0, damping_work = 0.0, vmax2 = 0.0;
@@ -288,7 +289,7 @@ Status Structure::step() {
     const int k = dof_axis(pm.dof);
     double& q = dof_rotation(pm.dof) ? w_[i][k] : v_[i][k];
     const double m = dof_rotation(pm.dof) ? rot_inertia_[i] : mass_[i];
-    const double target = prescribed_velocity(model_, pm, t, kick, dt_, q);
+    const double target = prescribed_velocity(loading_, pm, t, kick, dt_, q);
     const double q_old = dof_rotation(pm.dof) ? w_old_of(i)[k] : v_old_of(i)[k];
     constraint_work += reaction_work(m * (target - q), q_old, target);
     q = target;
@@ -307,12 +308,12 @@ Status Structure::step() {
       const int k = dof_axis(pm.dof);
       if (dof_rotation(pm.dof)) {
         Vec3 w = body.angular_velocity();
-        w[k] = prescribed_velocity(model_, pm, t, kick, dt_, w[k]);
+        w[k] = prescribed_velocity(loading_, pm, t, kick, dt_, w[k]);
         body.set_angular_velocity_components(w, 1u << k);
         hold_r |= 1u << k;
       } else {
         Vec3 v = body.velocity();
-        v[k] = prescribed_velocity(model_, pm, t, kick, dt_, v[k]);
+        v[k] = prescribed_velocity(loading_, pm, t, kick, dt_, v[k]);
         body.set_velocity_components(v, 1u << k);
         hold_t |= 1u << k;
       }
@@ -365,19 +366,19 @@ Status Structure::compute_forces() {
   std::fill(fext_.begin(), fext_.end(), Vec3{});
   std::fill(mext_.begin(), mext_.end(), Vec3{});
   const double t = time_;
-  gravity_ = model_.body_acceleration(t);
+  gravity_ = loading_.body_acceleration(t);
   if (norm2(gravity_) > 0.0)
     for (size_t i = 0; i < n; ++i)
       if (body_of_node_[i] < 0) fext_[i] += mass_[i] * gravity_;
   for (const PointLoad& l : model_.point_loads) {
-    const double value = l.scale * curve_value(model_, l.curve, t);
+    const double value = l.scale * curve_value(loading_, l.curve, t);
     const size_t i = static_cast<size_t>(l.node);
     (dof_rotation(l.dof) ? mext_[i] : fext_[i])[dof_axis(l.dof)] += value;
   }
   for (const SegmentPressure& s : model_.pressures) {
     if (t < s.arrival) continue;
     // The curve starts at the arrival time (a pressure pulse arriving at AT).
-    const double p = s.scale * curve_value(model_, s.curve, t - s.arrival);
+    const double p = s.scale * curve_value(loading_, s.curve, t - s.arrival);
     const Vec3 &x1 = x_[static_cast<size_t>(s.node[0])], &x2 = x_[static_cast<size_t>(s.node[1])],
                &x3 = x_[static_cast<size_t>(s.node[2])], &x4 = x_[static_cast<size_t>(s.node[3])];
     const bool tri = s.node[2] == s.node[3];

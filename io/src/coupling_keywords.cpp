@@ -187,7 +187,7 @@ std::vector<coupling::CouplingDefinition> CouplingKeywords::build(const Coupling
     }
     std::sort(d.surface_parts.begin(), d.surface_parts.end());
     d.surface_parts.erase(std::unique(d.surface_parts.begin(), d.surface_parts.end()), d.surface_parts.end());
-    // LCVX, LCVY, LCVZ: indices into the curves (Deck::model.curves and Deck::fem.curves).
+    // LCVX, LCVY, LCVZ: indices into the run's curves (WorldModel::loading.curves).
     int* lcv[3] = {&d.lcvx, &d.lcvy, &d.lcvz};
     for (size_t k = 0; k < 3; ++k) {
       *lcv[k] = -1;

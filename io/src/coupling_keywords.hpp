@@ -23,12 +23,12 @@ namespace demfem::io {
 struct CouplingView {
   const std::vector<NodeCard>& nodes;                        // sorted by id, unique
   const std::vector<std::pair<int64_t, uint32_t>>& spheres;  // (node id, sphere index), sorted by id
-  const Particles& particles;                                // Deck::particles
-  const std::vector<Part>& sphere_parts;                     // Deck::model.parts
-  const std::vector<Curve>& curves;                          // Deck::model.curves (== Deck::fem.curves)
+  const Particles& particles;                                // WorldModel::spheres
+  const std::vector<Part>& sphere_parts;                     // WorldModel::dem.parts
+  const std::vector<Curve>& curves;                          // WorldModel::loading.curves
   const std::map<int64_t, std::vector<int64_t>>& node_sets;  // *SET_NODE_LIST, sorted ids
   const std::map<int64_t, std::vector<int64_t>>& part_sets;  // *SET_PART_LIST, sorted unique ids
-  const fem::Model& fem;                                     // Deck::fem, its parts resolved
+  const fem::Model& fem;                                     // WorldModel::fem, its parts resolved
 };
 
 class CouplingKeywords {

@@ -87,7 +87,7 @@ class DeckBuilder : public KeywordSink {
   explicit DeckBuilder(std::string file)
       : file_(file), fem_(file), couplings_(file), sources_(file), bonds_(std::move(file)) {}
 
-  Deck build(std::istream& in) {
+  world::WorldModel build(std::istream& in) {
     read_keywords(in, *this);
     return finish();
   }
@@ -144,8 +144,8 @@ class DeckBuilder : public KeywordSink {
     if (k == "LOAD_BODY_X" || k == "LOAD_BODY_Y" || k == "LOAD_BODY_Z") return body_load(b, k.back() - 'X');
     if (k == "DEFINE_CURVE" || k == "DEFINE_CURVE_TITLE") return curve(b, k == "DEFINE_CURVE_TITLE");
     if (k == "RIGIDWALL_PLANAR" || k == "RIGIDWALL_PLANAR_ID") return wall(b, k == "RIGIDWALL_PLANAR_ID");
-    if (k == "DATABASE_GLSTAT") return database(b, deck_.model.output.glstat_dt);
-    if (k == "DATABASE_BINARY_D3PLOT") return database(b, deck_.model.output.d3plot_dt);
+    if (k == "DATABASE_GLSTAT") return database(b, deck_.output.glstat_dt);
+    if (k == "DATABASE_BINARY_D3PLOT") return database(b, deck_.output.d3plot_dt);
     if (k == "SET_NODE_LIST" || k == "SET_NODE_LIST_TITLE") return node_set(b, k == "SET_NODE_LIST_TITLE");
     if (k == "DEMFEM_DOMAIN") return domain(b);
     if (k == "DEMFEM_DE_MODEL") return de_model(b);
@@ -225,9 +225,9 @@ class DeckBuilder : public KeywordSink {
     if (!(m.youngs > 0.0)) fail(w, mat + "field E (Young's modulus) must be positive");
     if (!(m.poisson > -1.0 && m.poisson < 0.5))
       fail(w, mat + "field PR (Poisson's ratio) must lie in (-1, 0.5)");
-    for (const Material& other : deck_.model.materials)
+    for (const Material& other : deck_.dem.materials)
       if (other.id == m.id) fail(w, "material " + std::to_string(m.id) + " is defined twice");
-    deck_.model.materials.push_back(m);
+    deck_.dem.materials.push_back(m);
   }
 
   void sphere(const KeywordBlock& b, const Card& c, bool volume) {
@@ -243,7 +243,7 @@ class DeckBuilder : public KeywordSink {
   void de_control(const KeywordBlock& b) {
     need_cards(b, 1);
     at_most_cards(b, 2);
-    DeControl& de = deck_.model.de;
+    DeControl& de = deck_.dem.de;
     const CardFields f = fields(b, 0, kDe1);
     de.ndamp = f.real(0, 0.0);
     de.tdamp = f.real(1, 0.0);
@@ -277,21 +277,19 @@ class DeckBuilder : public KeywordSink {
   void termination(const KeywordBlock& b) {
     need_cards(b, 1);
     const CardFields f = fields(b, 0, kTermination);
-    deck_.model.time.end_time = f.real(0);
-    if (!(deck_.model.time.end_time > 0.0)) fail(at(b, b.cards[0].line), "field ENDTIM must be positive");
+    deck_.time.end_time = f.real(0);
+    if (!(deck_.time.end_time > 0.0)) fail(at(b, b.cards[0].line), "field ENDTIM must be positive");
   }
 
   void timestep(const KeywordBlock& b) {
     need_cards(b, 1);
     const CardFields f = fields(b, 0, kTimestep);
-    deck_.model.time.dtinit = f.real(0, 0.0);
+    deck_.time.dtinit = f.real(0, 0.0);
     const double tssfac = f.real(1, 0.0);
-    deck_.model.time.tssfac = tssfac == 0.0 ? 0.9 : tssfac;
-    deck_.fem.tssfac = deck_.model.time.tssfac;
+    deck_.time.tssfac = tssfac == 0.0 ? 0.9 : tssfac;
     const Where w = at(b, b.cards[0].line);
-    if (deck_.model.time.dtinit < 0.0) fail(w, "field DTINIT must not be negative");
-    if (!(deck_.model.time.tssfac > 0.0 && deck_.model.time.tssfac <= 1.0))
-      fail(w, "field TSSFAC must lie in (0, 1]");
+    if (deck_.time.dtinit < 0.0) fail(w, "field DTINIT must not be negative");
+    if (!(deck_.time.tssfac > 0.0 && deck_.time.tssfac <= 1.0)) fail(w, "field TSSFAC must lie in (0, 1]");
   }
 
   void body_load(const KeywordBlock& b, int axis) {
@@ -321,9 +319,9 @@ class DeckBuilder : public KeywordSink {
       c.ordinate.push_back(sfo * (p.real(1) + offo));
     }
     if (c.abscissa.empty()) fail(w, "curve " + std::to_string(c.id) + " has no points");
-    for (const Curve& other : deck_.model.curves)
+    for (const Curve& other : deck_.loading.curves)
       if (other.id == c.id) fail(w, "curve " + std::to_string(c.id) + " is defined twice");
-    deck_.model.curves.push_back(std::move(c));
+    deck_.loading.curves.push_back(std::move(c));
   }
 
   void initial_velocity(const KeywordBlock& b, const Card& c) {
@@ -382,7 +380,7 @@ class DeckBuilder : public KeywordSink {
   void domain(const KeywordBlock& b) {
     need_cards(b, 1);
     const CardFields f = fields(b, 0, kDomain);
-    Domain& d = deck_.model.domain;
+    Domain& d = deck_.dem.domain;
     d.bounded = true;
     d.lo = {f.real(0), f.real(2), f.real(4)};
     d.hi = {f.real(1), f.real(3), f.real(5)};
@@ -402,7 +400,7 @@ class DeckBuilder : public KeywordSink {
     const Where w = at(b, b.cards[0].line);
     const int64_t model = f.integer(0, 0);
     if (model != 0 && model != 1) fail(w, "field MODEL must be 0 (LS-DYNA linear) or 1 (Hertz-Mindlin)");
-    DeControl& de = deck_.model.de;
+    DeControl& de = deck_.dem.de;
     de.law = model == 1 ? NormalLaw::Hertz : NormalLaw::Linear;
     de.cor = f.real(1, 1.0);
     de.frict = f.real(2, 0.0);
@@ -410,17 +408,18 @@ class DeckBuilder : public KeywordSink {
     if (de.frict < 0.0) fail(w, "field FRICT must not be negative");
     const double skin = f.real(3, 0.0);
     if (skin < 0.0 || !std::isfinite(skin)) fail(w, "field SKIN must not be negative (0 or blank: 0.2)");
-    if (skin > 0.0) deck_.model.skin_fraction = skin;
+    if (skin > 0.0) deck_.dem.skin_fraction = skin;
   }
 
   int curve_index(int64_t lcid, const Where& w) const {
-    for (size_t k = 0; k < deck_.model.curves.size(); ++k)
-      if (deck_.model.curves[k].id == lcid) return static_cast<int>(k);
+    for (size_t k = 0; k < deck_.loading.curves.size(); ++k)
+      if (deck_.loading.curves[k].id == lcid) return static_cast<int>(k);
     fail(w, "curve " + std::to_string(lcid) + " is not defined (*DEFINE_CURVE)");
   }
 
-  Deck finish() {
-    Model& model = deck_.model;
+  world::WorldModel finish() {
+    Model& model = deck_.dem;
+    Loading& loading = deck_.loading;
     for (int64_t secid : sections_)
       if (const int line = fem_.shell_section_line(secid))
         fail({file_, "SECTION_SHELL", line},
@@ -467,7 +466,7 @@ class DeckBuilder : public KeywordSink {
       return it != nodes_.end() && it->nid == nid ? &*it : nullptr;
     };
     // Spheres, in the order of their cards.
-    Particles& p = deck_.particles;
+    Particles& p = deck_.spheres;
     p.reserve(sphere_cards_.size());
     std::vector<std::pair<int64_t, uint32_t>> index_of;  // (node id, sphere index), sorted by id
     index_of.reserve(sphere_cards_.size());
@@ -504,17 +503,16 @@ class DeckBuilder : public KeywordSink {
       }
     std::vector<SphereCard>().swap(sphere_cards_);
     for (const BodyLoadCard& bc : body_cards_)
-      model.body_loads.push_back({bc.axis, bc.lcid == 0 ? -1 : curve_index(bc.lcid, bc.where), bc.sf});
+      loading.body_loads.push_back({bc.axis, bc.lcid == 0 ? -1 : curve_index(bc.lcid, bc.where), bc.sf});
     // The FE structures, and the initial velocities of spheres and FE nodes.
-    const DeckView view{nodes_,           index_of,   model.materials, model.parts,    model.curves,
-                        model.body_loads, node_sets_, shell_parts,     velocity_cards_};
+    const DeckView view{nodes_,         index_of,   model.materials, model.parts,
+                        loading.curves, node_sets_, shell_parts,     velocity_cards_};
     fem_.build(view, deck_.fem, p, deck_.warnings);
     // The couplings: their spheres, FE parts and curves (the curves of the FE
     // model, which are the deck's in the same order).
-    const CouplingView couplings{nodes_,     index_of,         p,        model.parts, model.curves,
+    const CouplingView couplings{nodes_,     index_of,         p,        model.parts, loading.curves,
                                  node_sets_, fem_.part_sets(), deck_.fem};
     deck_.couplings = couplings_.build(couplings, deck_.warnings);
-    if (!deck_.couplings.empty() && deck_.fem.curves.empty()) deck_.fem.curves = model.curves;
     // Injected spheres are numbered above every *NODE.
     for (const NodeCard& nc : nodes_) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
     sources_.build(model);
@@ -530,7 +528,7 @@ class DeckBuilder : public KeywordSink {
       }
       model.walls.push_back(std::move(wc.wall));
     }
-    if (!(model.time.end_time > 0.0))
+    if (!(deck_.time.end_time > 0.0))
       throw Error(Status::InvalidInput, file_ + ": *CONTROL_TERMINATION with a positive ENDTIM is required");
     if (!unknown_.empty()) {
       std::string msg = "ignored " + std::to_string(unknown_.size()) + " unsupported keyword(s):";
@@ -541,7 +539,7 @@ class DeckBuilder : public KeywordSink {
   }
 
   std::string file_;
-  Deck deck_;
+  world::WorldModel deck_;
   std::vector<NodeCard> nodes_;
   std::set<int64_t> sections_;
   std::map<int64_t, std::vector<int64_t>> node_sets_;
@@ -553,21 +551,21 @@ class DeckBuilder : public KeywordSink {
   std::vector<std::string> unknown_;
   FemKeywords fem_;             // the FE keywords, resolved into deck_.fem by finish()
   CouplingKeywords couplings_;  // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
-  SourceKeywords sources_;      // injections and the active region, resolved into deck_.model
-  BondKeywords bonds_;          // *DEFINE_DE_BOND / _HBOND, resolved into deck_.model.bonds
+  SourceKeywords sources_;      // injections and the active region, resolved into deck_.dem
+  BondKeywords bonds_;          // *DEFINE_DE_BOND / _HBOND, resolved into deck_.dem.bonds
 };
 
 }  // namespace
 
-Deck parse_deck(std::string_view text, const std::string& file_name) {
+world::WorldModel parse_deck(std::string_view text, const std::string& file_name) {
   std::istringstream in{std::string(text)};
   return DeckBuilder(file_name).build(in);
 }
 
-Deck read_deck(const std::string& path) {
+world::WorldModel read_deck(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Status::IoError, path + ": cannot open the deck");
-  Deck deck = DeckBuilder(path).build(in);
+  world::WorldModel deck = DeckBuilder(path).build(in);
   if (in.bad()) throw Error(Status::IoError, path + ": read error");
   return deck;
 }

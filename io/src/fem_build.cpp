@@ -268,10 +268,6 @@ const std::vector<int32_t>& FemKeywords::Build::nodes_of_part(int32_t part) {
 }
 
 void FemKeywords::Build::constraints_and_loads() {
-  if (!out.parts.empty() || !k.dampings_.empty()) {
-    out.curves = in.curves;  // the same order: curve indices are shared with the DEM model
-    for (const BodyLoad& l : in.body_loads) out.body_loads.push_back({l.axis, l.curve, l.scale});
-  }
   std::map<int32_t, unsigned> fixed;
   for (const SpcCard& s : k.spcs_)
     for (int32_t i : shell_nodes(s.set, s.id, s.where)) {

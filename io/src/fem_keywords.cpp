@@ -338,10 +338,7 @@ void FemKeywords::rigid(const KeywordBlock& b, bool titled) {
   m.density = f.real(1, 0.0);
   m.youngs = f.real(2, 0.0);
   m.poisson = f.real(3, 0.0);
-  if (!(m.density > 0.0)) fail(w, mat + "field RO (density) must be positive");
-  if (!(m.youngs > 0.0)) fail(w, mat + "field E (Young's modulus, for contact) must be positive");
-  if (!(m.poisson > -1.0 && m.poisson < 0.5))
-    fail(w, mat + "field PR (Poisson's ratio) must lie in (-1, 0.5)");
+  if (FieldCheck e = m.check()) fail(w, mat + "field " + e->field + " " + e->rule);
   if (b.cards.size() > first + 1) {
     const Where w2 = at(b, b.cards[first + 1].line);
     const CardFields g(b.cards[first + 1], kRigid2, w2);
@@ -377,13 +374,10 @@ void FemKeywords::viscoelastic(const KeywordBlock& b, bool titled) {
   m.g0 = f.real(3, 0.0);
   m.gi = f.real(4, 0.0);
   m.beta = f.real(5, 0.0);
-  if (!(m.density > 0.0)) fail(w, mat + "field RO (density) must be positive");
-  if (!(m.bulk > 0.0)) fail(w, mat + "field BULK (bulk modulus) must be positive");
-  if (!(m.g0 > 0.0)) fail(w, mat + "field G0 (short-time shear modulus) must be positive");
-  if (!(m.gi >= 0.0 && m.gi <= m.g0)) fail(w, mat + "field GI (long-time shear modulus) must lie in [0, G0]");
-  if (!(m.beta >= 0.0)) fail(w, mat + "field BETA (decay constant) must not be negative");
-  m.youngs = 9.0 * m.bulk * m.g0 / (3.0 * m.bulk + m.g0);
-  m.poisson = (3.0 * m.bulk - 2.0 * m.g0) / (6.0 * m.bulk + 2.0 * m.g0);
+  if (FieldCheck e = m.check()) fail(w, mat + "field " + e->field + " " + e->rule);
+  const fem::Material::Moduli e0 = fem::Material::from_bulk_shear(m.bulk, m.g0);
+  m.youngs = e0.youngs;
+  m.poisson = e0.poisson;
   add_material(mc);
 }
 

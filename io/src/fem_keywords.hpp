@@ -52,10 +52,9 @@ struct PartCard {
 struct DeckView {
   const std::vector<NodeCard>& nodes;                        // sorted by id, unique
   const std::vector<std::pair<int64_t, uint32_t>>& spheres;  // (node id, sphere index), sorted by id
-  const std::vector<Material>& elastic;                      // *MAT_ELASTIC (Deck::model.materials)
-  const std::vector<Part>& sphere_parts;                     // Deck::model.parts
-  const std::vector<Curve>& curves;                          // Deck::model.curves
-  const std::vector<BodyLoad>& body_loads;                   // Deck::model.body_loads
+  const std::vector<Material>& elastic;                      // *MAT_ELASTIC (WorldModel::dem.materials)
+  const std::vector<Part>& sphere_parts;                     // WorldModel::dem.parts
+  const std::vector<Curve>& curves;                          // WorldModel::loading.curves
   const std::map<int64_t, std::vector<int64_t>>& node_sets;  // *SET_NODE_LIST, sorted ids
   const std::vector<PartCard>& shell_parts;                  // parts whose SECID is a *SECTION_SHELL
   const std::vector<VelocityCard>& node_velocities;          // *INITIAL_VELOCITY_NODE

@@ -8,8 +8,6 @@
 #include <memory>
 #include <optional>
 
-#include "demfem/io/world.hpp"
-
 namespace demfem::io {
 namespace {
 
@@ -18,16 +16,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// Output times at a fixed interval; 0 means only the first and last.
-struct Schedule {
-  double interval = 0.0;
-  double next = 0.0;
-  bool due(double t, double dt) const { return interval > 0.0 && t >= next - 1e-6 * dt; }
-  void advance(double t, double dt) {
-    while (interval > 0.0 && next <= t + 1e-6 * dt) next += interval;
-  }
-};
 
 }  // namespace
 
@@ -64,14 +52,14 @@ bool make_output_dir(const std::string& dir, Summary& sum) {
 
 }  // namespace
 
-Summary run_case(Deck deck, const RunOptions& opt) {
+Summary run_case(world::WorldModel model, const RunOptions& opt) {
   if (opt.log)
-    for (const std::string& w : deck.warnings) std::fprintf(opt.log, "demfem: warning: %s\n", w.c_str());
+    for (const std::string& w : model.warnings) std::fprintf(opt.log, "demfem: warning: %s\n", w.c_str());
   Summary sum;
   if (!make_output_dir(opt.out_dir, sum)) return sum;
-  std::unique_ptr<World> world;
+  std::unique_ptr<world::World> world;
   try {
-    world = std::make_unique<World>(std::move(deck));
+    world = std::make_unique<world::World>(std::move(model));
   } catch (const Error& e) {
     sum.status = "error";
     sum.message = e.what();
@@ -84,8 +72,8 @@ Summary run_case(Deck deck, const RunOptions& opt) {
   return run_world(*world, opt);
 }
 
-Summary run_world(World& world_, const RunOptions& opt) {
-  World* world = &world_;
+Summary run_world(world::World& world_, const RunOptions& opt) {
+  world::World* world = &world_;
   Summary sum;
   if (!make_output_dir(opt.out_dir, sum)) return sum;
   const double end_time = world->end_time();
@@ -99,51 +87,44 @@ Summary run_world(World& world_, const RunOptions& opt) {
   }
   sum.couplings = static_cast<int64_t>(world->couplings().size());
 
-  Schedule g{sim->model().output.glstat_dt, 0.0}, d{sim->model().output.d3plot_dt, 0.0};
+  std::unique_ptr<OutputFiles> files;
   double output_seconds = 0.0;
-  auto write_outputs = [&](bool g_now, bool d_now) {
+  // The schedule is the world's; a write moves it past now.
+  auto write_outputs = [&](const world::OutputsDue& what) {
     const auto t0 = Clock::now();
-    world->write_output(g_now, d_now);
+    files->write(*world, what);
+    world->outputs_written(what);
     output_seconds += seconds_since(t0);
   };
+  const world::OutputsDue everything{true, true};
   try {
-    world->open_output(opt.out_dir);
-    write_outputs(true, true);
+    files = std::make_unique<OutputFiles>(*world, opt.out_dir);
+    write_outputs(everything);  // the start, whatever the schedule
   } catch (const Error& e) {
     sum.status = "error";
     sum.code = e.status();
     sum.message = e.what();
     return finish(opt.out_dir, sum);
   }
-  g.advance(sim->time(), sim->dt());
-  d.advance(sim->time(), sim->dt());
 
-  const double dt = sim->dt();
   // The first outputs were written before the loop: only the outputs
   // written inside it are taken off the loop's time.
   output_seconds = 0.0;
   const auto t_start = Clock::now();
   auto t_report = t_start;
   double particle_steps = 0.0;
-  bool g_last = true, d_last = true;
+  world::OutputsDue last = everything;  // what the last write of the run wrote
   try {
-    while (sim->time() < end_time - 1e-9 * dt) {
-      const double t_next = sim->time() + dt;
-      const bool energy = g.due(t_next, dt) || t_next >= end_time - 1e-9 * dt;
+    while (!world->finished()) {
       particle_steps += static_cast<double>(sim->size());
-      if (const Status st = world->step(energy); st != Status::Ok) {
+      if (const Status st = world->step(world->energy_due_next()); st != Status::Ok) {
         sum.status = "error";
         sum.code = st;
         sum.message = world->last_error();
         break;
       }
-      g_last = g.due(sim->time(), dt);
-      d_last = d.due(sim->time(), dt);
-      if (g_last || d_last) {
-        write_outputs(g_last, d_last);
-        g.advance(sim->time(), dt);
-        d.advance(sim->time(), dt);
-      }
+      last = world->outputs_due();
+      if (last.any()) write_outputs(last);
       if (opt.progress && seconds_since(t_report) > 1.0) {
         t_report = Clock::now();
         const double elapsed = seconds_since(t_start) - output_seconds;
@@ -159,8 +140,8 @@ Summary run_world(World& world_, const RunOptions& opt) {
     sum.particle_steps_per_second = loop_seconds > 0.0 ? particle_steps / loop_seconds : 0.0;
     // The final state is always written (for an error: the last finite one
     // was written at its interval; the blown-up one is not).
-    if (sum.status == "ok") write_outputs(!g_last, !d_last);
-    world->close_output();
+    if (sum.status == "ok") write_outputs({!last.glstat, !last.states});
+    files->close();
   } catch (const Error& e) {
     sum.status = "error";
     sum.code = e.status();

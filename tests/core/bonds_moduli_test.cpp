@@ -30,7 +30,6 @@ Model moduli_model(double frgk = 0.0, double frgs = 0.0) {
   b.frgk = frgk;
   b.frgs = frgs;
   m.bonds.push_back(b);
-  m.time.dtinit = 1e-8;
   return m;
 }
 
@@ -60,7 +59,7 @@ TEST(ModuliBonds, AxialPeriodIsThatOfKnFromTheBulkModulus) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {-0.01, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0.01, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   const double m_eff = 0.5 * test::sphere_mass(kR, kRho);
   const double expected = 2.0 * std::numbers::pi * std::sqrt(m_eff / kn3());
   const double t = test::period(
@@ -77,7 +76,7 @@ TEST(ModuliBonds, PlateBondsFollowPlaneStress) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {-0.01, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0.01, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   const double v = std::numbers::pi * kR * kR * 5e-4 / kPack, sp = 0.5 * 4.0 * kR * kR / v;
   const double lambda = 2.0 * kG * kNu / (1.0 - kNu), kn = 4.0 * (lambda + kG) / sp;
   const double m_eff = 0.5 * test::sphere_mass(kR, kRho);
@@ -92,11 +91,11 @@ TEST(ModuliBonds, BreaksInTensionAtTheCriticalEnergy) {
   // (1e-3 of the stretch per step at 0.1 m/s.)
   const double frgk = 2e-3;
   Model m = moduli_model(frgk);
-  m.time.dtinit = 1e-9;
+  const TimeControl step = test::fixed_step(1e-9);
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {-0.1, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0.1, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, step);
   while (sim.bonds().stats().broken == 0 && sim.time() < 1e-2) ASSERT_EQ(sim.step(), Status::Ok);
   ASSERT_EQ(sim.bonds().stats().broken, 1);
   const double energy = frgk / c_pair(), stretch = std::sqrt(2.0 * energy / kn3());
@@ -110,11 +109,11 @@ TEST(ModuliBonds, BreaksInShearAtTheCriticalEnergy) {
   // Sliding sideways: |Fs|^2 / (2 ks) = FRGS / C at break; FRGK alone would never break it.
   const double frgs = 1e-3;
   Model m = moduli_model(1e9, frgs);
-  m.time.dtinit = 1e-9;
+  const TimeControl step = test::fixed_step(1e-9);
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {0, -0.1, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0, 0.1, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, step);
   while (sim.bonds().stats().broken == 0 && sim.time() < 1e-2) ASSERT_EQ(sim.step(), Status::Ok);
   ASSERT_EQ(sim.bonds().stats().broken, 1);
   const double energy = frgs / c_pair();
@@ -150,7 +149,7 @@ TEST(ModuliBonds, ParallelLetsTheContactActAlongside) {
     Particles p;
     test::add_sphere(p, m, 1, kR, {0, 0, 0});
     test::add_sphere(p, m, 2, kR, {1.98 * kR, 0, 0});
-    Simulation sim(m, p);
+    Simulation sim(m, p, {}, test::fixed_step(1e-8));
     EXPECT_EQ(sim.bonds().intact_pairs().empty(), parallel);
     for (int k = 0; k < 10; ++k) ASSERT_EQ(sim.step(), Status::Ok);
     const double dv = sim.particles().v[1].x - sim.particles().v[0].x;

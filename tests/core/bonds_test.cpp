@@ -28,7 +28,6 @@ Model bonded_model(double strength = 0.0) {
   b.pbs = 0.5;
   b.pbn_s = strength;
   m.bonds.push_back(b);
-  m.time.dtinit = 1e-8;
   return m;
 }
 
@@ -61,7 +60,7 @@ TEST(Bonds, AxialPeriodIsThatOfTheBondSpring) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {-0.01, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0.01, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   const double m_eff = 0.5 * test::sphere_mass(kR, kRho);
   const double expected = 2.0 * std::numbers::pi * std::sqrt(m_eff / (kn() * bond_area()));
   const double t = test::period(
@@ -76,7 +75,7 @@ TEST(Bonds, TwistingPeriodIsThatOfTheTorsionSpring) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {}, {-1.0, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {}, {1.0, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   const double i_eff = 0.5 * 0.4 * test::sphere_mass(kR, kRho) * kR * kR;
   const double ks = 0.5 * kn(), polar = 0.5 * std::numbers::pi * std::pow(kR, 4);
   const double expected = 2.0 * std::numbers::pi * std::sqrt(i_eff / (ks * polar));
@@ -93,7 +92,7 @@ TEST(Bonds, BreaksAtTheTensileStrengthAndReleasesItsEnergy) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {-0.5, 0, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0}, {0.5, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   while (sim.bonds().stats().broken == 0 && sim.time() < 1e-3) ASSERT_EQ(sim.step(), Status::Ok);
   ASSERT_EQ(sim.bonds().stats().broken, 1);
   EXPECT_EQ(sim.bonds().stats().intact, 0);
@@ -119,7 +118,7 @@ TEST(Bonds, TheContactTakesOverOnceTheBondIsGone) {
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {0.01, 0.001, 0});
   test::add_sphere(p, m, 2, kR, {2 * kR + 1e-8, 0, 0}, {-0.01, -0.001, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, test::fixed_step(1e-8));
   for (int k = 0; k < 1000 && sim.contacts() == 0; ++k) ASSERT_EQ(sim.step(), Status::Ok);
   EXPECT_EQ(sim.bonds().stats().intact, 0);
   EXPECT_EQ(sim.contacts(), 1);

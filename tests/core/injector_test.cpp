@@ -18,10 +18,11 @@ namespace demfem {
 namespace {
 
 constexpr double kRho = 2500.0;
+// The run's gravity: the injector paces its events by it.
+const Loading kGravity = test::gravity(9.81);
 
 Model injection_model(Injection::Radii radii, double r_min, double r_max) {
   Model m = test::one_material(kRho, 1e7, 0.3);
-  m.body_loads.push_back({2, -1, 9.81});
   Injection in;
   in.part = 0;
   in.centre = {0.0, 0.0, 1.0};
@@ -38,7 +39,7 @@ Model injection_model(Injection::Radii radii, double r_min, double r_max) {
 // Radii of `count` spheres from the injector, the rectangle emptied after
 // every event (as if the spheres had fallen away).
 std::vector<double> injected_radii(const Model& m, size_t count) {
-  Injector inj(m, 0);
+  Injector inj(m, 0, kGravity);
   Particles p;
   std::vector<double> r;
   int64_t next_id = 1;
@@ -126,7 +127,7 @@ TEST(Injector, PlacesInsideTheRectangleWithoutOverlap) {
   // with two spheres overlapping, nor over a sphere already there.
   Model m = injection_model(Injection::Radii::Uniform, 2e-3, 4e-3);
   m.injections[0].mass_rate = 10.0;
-  Injector inj(m, 0);
+  Injector inj(m, 0, kGravity);
   Particles p;
   int64_t next_id = 1;
   test::add_sphere(p, m, 999, 4e-3, {0.0, 0.0, 1.0});  // in the middle of the rectangle
@@ -148,7 +149,7 @@ TEST(Injector, PlacesInsideTheRectangleWithoutOverlap) {
 TEST(Injector, InjectsWhatTheRateOwesWithinHalfASphere) {
   Model m = injection_model(Injection::Radii::Uniform, 1e-3, 2e-3);
   const double m_max = test::sphere_mass(2e-3, kRho);
-  Injector inj(m, 0);
+  Injector inj(m, 0, kGravity);
   Particles p;
   int64_t next_id = 1;
   for (double t = 0.0; t < 0.5; t += inj.interval()) {
@@ -166,7 +167,7 @@ TEST(Injector, NothingOutsideTheWindow) {
   Model m = injection_model(Injection::Radii::Uniform, 1e-3, 2e-3);
   m.injections[0].t_begin = 0.1;
   m.injections[0].t_end = 0.2;
-  Injector inj(m, 0);
+  Injector inj(m, 0, kGravity);
   Particles p;
   int64_t next_id = 1;
   EXPECT_EQ(inj.inject(m, 0.05, 1e-6, p, next_id), 0u);
@@ -177,9 +178,9 @@ TEST(Injector, NothingOutsideTheWindow) {
   EXPECT_NEAR(inj.injected_mass(), 0.02 * 0.1, 0.5 * test::sphere_mass(2e-3, kRho));
 }
 
-std::string construction_error(const Model& m) {
+std::string construction_error(const Model& m, const Loading& loading = kGravity) {
   try {
-    Injector inj(m, 0);
+    Injector inj(m, 0, loading);
   } catch (const Error& e) {
     EXPECT_EQ(e.status(), Status::InvalidInput);
     return e.what();
@@ -196,8 +197,7 @@ TEST(Injector, BadValuesNameTheInjection) {
   m.injections[0].length_x = 3e-3;
   EXPECT_NE(construction_error(m).find("XL x YL"), std::string::npos);
   m = injection_model(Injection::Radii::Uniform, 1e-3, 2e-3);
-  m.body_loads.clear();
-  EXPECT_NE(construction_error(m).find("never leave"), std::string::npos);
+  EXPECT_NE(construction_error(m, Loading{}).find("never leave"), std::string::npos);
   m = injection_model(Injection::Radii::Uniform, 1e-3, 2e-3);
   m.injections[0].centre.x = std::nan("");
   EXPECT_NE(construction_error(m).find("finite"), std::string::npos);

@@ -140,7 +140,8 @@ TEST(SimulationValidation, TooSmallPeriodicBox) {
 // the amplitude grows until the state is not finite.
 TEST(SimulationBlowUp, HugeDtReturnsNonFiniteStateNamingTheNode) {
   Model m = base_model();
-  m.time.dtinit = 1e-2;
+  TimeControl time;
+  time.dtinit = 1e-2;
   PlanarWall floor, ceiling;
   floor.point = {0, 0, 0};
   floor.normal = {0, 0, 1};
@@ -149,7 +150,7 @@ TEST(SimulationBlowUp, HugeDtReturnsNonFiniteStateNamingTheNode) {
   m.walls = {floor, ceiling};
   Particles p;
   test::add_sphere(p, m, 77, kR, {0, 0, 0.9 * kR});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   Status st = Status::Ok;
   int k = 0;
   for (; k < 5000 && st == Status::Ok; ++k) st = sim.step();
@@ -165,7 +166,8 @@ TEST(SimulationBlowUp, HugeDtReturnsNonFiniteStateNamingTheNode) {
 // NeighbourList.FarAwaySphereInOpenDomain) and step() lets it escape.
 TEST(SimulationBlowUp, HugeDtWithManySpheresNeverCrashes) {
   Model m = base_model();
-  m.time.dtinit = 1e-2;
+  TimeControl time;
+  time.dtinit = 1e-2;
   const double box = 10 * kR;
   for (int a = 0; a < 3; ++a) {
     PlanarWall lo, hi;
@@ -183,7 +185,7 @@ TEST(SimulationBlowUp, HugeDtWithManySpheresNeverCrashes) {
         test::add_sphere(p, m, id++, kR,
                          {0.9 * kR + 4.2 * kR * a, 3 * kR + 4 * kR * b, 3 * kR + 4.1 * kR * c},
                          {0.1 * a, -0.1 * b, 0.05});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   Status st = Status::Ok;
   for (int k = 0; k < 5000 && st == Status::Ok; ++k) st = sim.step();
   EXPECT_EQ(st, Status::NonFiniteState);
@@ -195,14 +197,15 @@ TEST(SimulationDomain, SpheresLeavingAreRemovedAndCounted) {
   m.domain.bounded = true;
   m.domain.lo = {0, 0, 0};
   m.domain.hi = {0.1, 0.1, 0.1};
-  m.time.dtinit = 1e-4;
+  TimeControl time;
+  time.dtinit = 1e-4;
   Particles p;
   test::add_sphere(p, m, 1, kR, {0.05, 0.05, 0.05}, {1, 0, 0});
   test::add_sphere(p, m, 2, kR, {0.02, 0.05, 0.05}, {0, -1, 0});
   test::add_sphere(p, m, 3, kR, {0.05, 0.02, 0.05}, {0, 0, 2});
   test::add_sphere(p, m, 4, kR, {0.08, 0.08, 0.08});
   test::add_sphere(p, m, 5, kR, {0.02, 0.08, 0.02}, {0.1, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   EXPECT_EQ(sim.removed(), 0);
   for (int k = 0; k < 200; ++k) ASSERT_EQ(sim.step(), Status::Ok);  // t = 0.02: none left yet
   EXPECT_EQ(sim.removed(), 0);
@@ -229,10 +232,11 @@ TEST(SimulationDomain, PeriodicWrap) {
   m.domain.lo = {0, 0, 0};
   m.domain.hi = {L, L, L};
   m.domain.periodic = {true, false, false};
-  m.time.dtinit = 1e-5;
+  TimeControl time;
+  time.dtinit = 1e-5;
   Particles p;
   test::add_sphere(p, m, 1, kR, {L - 0.5e-3, 0.01, 0.01}, {1, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   for (int k = 0; k < 500; ++k) ASSERT_EQ(sim.step(), Status::Ok);
   // unwrapped: L - 0.5e-3 + 1 * 500 * 1e-5 = L + 4.5e-3; wrapped 4.5e-3, up to the
   // half skin (0.1 r) it may have moved since the last rebuild
@@ -264,11 +268,13 @@ TEST(SimulationDomain, ContactThroughPeriodicBoundaryRepels) {
 
 TEST(SimulationIntegrator, FreeFallIsExactForConstantAcceleration) {
   Model m = base_model();
-  m.body_loads.push_back({2, -1, 9.81});  // positive SF pulls toward -z
-  m.time.dtinit = 1e-4;
+  Loading loading;
+  loading.body_loads.push_back({2, -1, 9.81});  // positive SF pulls toward -z
+  TimeControl time;
+  time.dtinit = 1e-4;
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 1.0}, {0.5, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, loading, time);
   for (int k = 0; k < 1000; ++k) ASSERT_EQ(sim.step(), Status::Ok);
   const double t = 0.1;
   EXPECT_NEAR(sim.time(), t, 1e-12);
@@ -285,14 +291,16 @@ TEST(SimulationIntegrator, BodyLoadFollowsItsCurve) {
   c.id = 3;
   c.abscissa = {0.0, 1.0};
   c.ordinate = {0.0, 2.0};  // acceleration 2 t along -x
-  m.curves.push_back(c);
-  m.body_loads.push_back({0, 0, 1.0});
-  EXPECT_DOUBLE_EQ(m.body_acceleration(0.25).x, -0.5);
-  EXPECT_EQ(m.body_acceleration(0.25).z, 0.0);
-  m.time.dtinit = 1e-3;
+  Loading loading;
+  loading.curves.push_back(c);
+  loading.body_loads.push_back({0, 0, 1.0});
+  EXPECT_DOUBLE_EQ(loading.body_acceleration(0.25).x, -0.5);
+  EXPECT_EQ(loading.body_acceleration(0.25).z, 0.0);
+  TimeControl time;
+  time.dtinit = 1e-3;
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, loading, time);
   for (int k = 0; k < 500; ++k) ASSERT_EQ(sim.step(), Status::Ok);
   // v = -integral of 2 t = -t^2 = -0.25 at t = 0.5 (trapezoidal: exact for linear)
   EXPECT_NEAR(velocity(sim, 1).x, -0.25, 1e-9);
@@ -328,10 +336,11 @@ TEST(SimulationIntegrator, CollisionConservesMomenta) {
 
 TEST(SimulationIntegrator, EnergiesAndCounters) {
   Model m = base_model();
-  m.time.dtinit = 1e-6;
+  TimeControl time;
+  time.dtinit = 1e-6;
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0}, {1, 2, 0}, {0, 0, 10});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   const double mass = test::sphere_mass(kR, 2500.0);
   const Energies e = sim.energies();
   EXPECT_NEAR(e.kinetic, 0.5 * mass * 5.0, 1e-18);

@@ -34,29 +34,31 @@ double y_star() { return 1.0 / (2.0 * 0.91 / 1e7); }
 
 TEST(TimeStep, DtinitWins) {
   Model m = base_model();
-  m.time.dtinit = 3.7e-7;
+  TimeControl time;
+  time.dtinit = 3.7e-7;
   const Particles p = pair_at_rest(m);
   const ContactParameters cp = ContactParameters::from(m);
-  EXPECT_DOUBLE_EQ(stable_time_step(m, cp, p), 3.7e-7);
+  EXPECT_DOUBLE_EQ(stable_time_step(m, cp, p, time), 3.7e-7);
   m.de.law = NormalLaw::Hertz;
-  EXPECT_DOUBLE_EQ(stable_time_step(m, ContactParameters::from(m), p), 3.7e-7);
+  EXPECT_DOUBLE_EQ(stable_time_step(m, ContactParameters::from(m), p, time), 3.7e-7);
   // larger than the automatic step: still used as given
-  m.time.dtinit = 1.0;
-  EXPECT_DOUBLE_EQ(stable_time_step(m, ContactParameters::from(m), p), 1.0);
+  time.dtinit = 1.0;
+  EXPECT_DOUBLE_EQ(stable_time_step(m, ContactParameters::from(m), p, time), 1.0);
 }
 
 TEST(TimeStep, LinearIdenticalSpheres) {
   Model m = base_model();
   m.de.normk = 0.01;
-  m.time.tssfac = 0.9;
+  TimeControl time;
+  time.tssfac = 0.9;
   const Particles p = pair_at_rest(m);
   const ContactParameters cp = ContactParameters::from(m);
   EXPECT_NEAR(shortest_contact_time(m, cp, p), kLinearT, 1e-15);
-  EXPECT_NEAR(stable_time_step(m, cp, p), 0.9 * kLinearT / 20.0, 1e-16);
-  EXPECT_NEAR(stable_time_step(m, cp, p), 5.0114951971485374e-5, 1e-16);
+  EXPECT_NEAR(stable_time_step(m, cp, p, time), 0.9 * kLinearT / 20.0, 1e-16);
+  EXPECT_NEAR(stable_time_step(m, cp, p, time), 5.0114951971485374e-5, 1e-16);
   // TSSFAC scales it
-  m.time.tssfac = 0.45;
-  EXPECT_NEAR(stable_time_step(m, cp, p), 0.45 * kLinearT / 20.0, 1e-16);
+  time.tssfac = 0.45;
+  EXPECT_NEAR(stable_time_step(m, cp, p, time), 0.45 * kLinearT / 20.0, 1e-16);
 }
 
 TEST(TimeStep, LinearScalesWithNormk) {
@@ -120,8 +122,9 @@ TEST(TimeStep, HertzUsesTwiceTheLargestSpeed) {
   EXPECT_NEAR(shortest_contact_time(m, cp, p), hertz_contact_time(0.5 * mass, 0.5 * kR, y_star(), 1.0),
               1e-15);
   EXPECT_NEAR(shortest_contact_time(m, cp, p), 2.0404027490370454e-4, 1e-12);
-  m.time.tssfac = 0.8;
-  EXPECT_NEAR(stable_time_step(m, cp, p), 0.8 * 2.0404027490370454e-4 / 20.0, 1e-13);
+  TimeControl time;
+  time.tssfac = 0.8;
+  EXPECT_NEAR(stable_time_step(m, cp, p, time), 0.8 * 2.0404027490370454e-4 / 20.0, 1e-13);
 }
 
 TEST(TimeStep, HertzGravityFallOverTheHeight) {
@@ -129,17 +132,19 @@ TEST(TimeStep, HertzGravityFallOverTheHeight) {
   //   v = sqrt(2 * 9.81 * 0.1) = 1.4007141 m/s -> T = 1.9074185e-4 s
   Model m = base_model();
   m.de.law = NormalLaw::Hertz;
-  m.body_loads.push_back({2, -1, 9.81});
+  Loading loading;
+  loading.body_loads.push_back({2, -1, 9.81});
   Particles p;
   test::add_sphere(p, m, 1, kR, {0, 0, 0});
   test::add_sphere(p, m, 2, kR, {0.05, 0, 0.1});
-  EXPECT_NEAR(shortest_contact_time(m, ContactParameters::from(m), p), 1.9074185401930847e-4, 1e-12);
+  EXPECT_NEAR(shortest_contact_time(m, ContactParameters::from(m), p, loading.body_acceleration(0.0)),
+              1.9074185401930847e-4, 1e-12);
   // a bounded domain 0.4 m tall: the fall height is the domain's, v = sqrt(2 * 9.81 * 0.4)
   m.domain.bounded = true;
   m.domain.lo = {-1, -1, -0.2};
   m.domain.hi = {1, 1, 0.2};
   const double mass = test::sphere_mass(kR, 2500.0);
-  EXPECT_NEAR(shortest_contact_time(m, ContactParameters::from(m), p),
+  EXPECT_NEAR(shortest_contact_time(m, ContactParameters::from(m), p, loading.body_acceleration(0.0)),
               hertz_contact_time(0.5 * mass, 0.5 * kR, y_star(), std::sqrt(2.0 * 9.81 * 0.4)), 1e-15);
 }
 
@@ -156,8 +161,9 @@ TEST(TimeStep, SimulationUsesTheStableStep) {
   const Particles p = pair_at_rest(m);
   const Simulation sim(m, p);
   EXPECT_NEAR(sim.dt(), 5.0114951971485374e-5, 1e-16);
-  m.time.dtinit = 1e-6;
-  const Simulation fixed(m, p);
+  TimeControl time;
+  time.dtinit = 1e-6;
+  const Simulation fixed(m, p, {}, time);
   EXPECT_DOUBLE_EQ(fixed.dt(), 1e-6);
 }
 

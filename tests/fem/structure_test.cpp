@@ -49,14 +49,15 @@ TEST(Structure, SegmentPressureActsAgainstTheNormalOnTheDeformedArea) {
 TEST(Structure, SegmentPressureStartsItsCurveAtTheArrivalTime) {
   fem::Model m = membrane_square(1);
   for (int32_t i = 0; i < 4; ++i) m.constraints.push_back({i, 7u});  // the area stays 1
-  m.curves.push_back(test::curve(1, {0.0, 1.0}, {0.0, 1.0}));        // a ramp
+  Loading loading;
+  loading.curves.push_back(test::curve(1, {0.0, 1.0}, {0.0, 1.0}));  // a ramp
   fem::SegmentPressure sp;
   sp.node = m.blocks[0].node[0];
   sp.curve = 0;
   sp.scale = 50.0;
   sp.arrival = 0.5;
   m.pressures.push_back(sp);
-  Structure s(std::move(m));
+  Structure s(std::move(m), loading, 0.9);
   s.set_time_step(0.01);
   auto total_z = [&] {
     double z = 0.0;
@@ -77,7 +78,8 @@ TEST(Structure, PointLoadAndConstraintsAndEnergyBalance) {
   // over 1 s (about 70 steps; a sudden load excites the highest mode, which
   // the leapfrog carries with an energy error of order (omega dt)^2 ~ 1).
   test::Grid g{2, 2, 0};
-  m.curves.push_back(test::curve(1, {0.0, 1.0, 100.0}, {0.0, 1.0, 1.0}));
+  Loading loading;
+  loading.curves.push_back(test::curve(1, {0.0, 1.0, 100.0}, {0.0, 1.0, 1.0}));
   for (int j = 0; j <= 2; ++j) {
     m.constraints.push_back({g.at(0, j), 7u});
     fem::PointLoad l;
@@ -87,7 +89,7 @@ TEST(Structure, PointLoadAndConstraintsAndEnergyBalance) {
     l.curve = 0;
     m.point_loads.push_back(l);
   }
-  Structure s(std::move(m));
+  Structure s(std::move(m), loading, 0.9);
   for (int k = 0; k < 2000; ++k) ASSERT_EQ(s.step(), Status::Ok) << s.last_error();
   for (int j = 0; j <= 2; ++j) {
     const size_t i = static_cast<size_t>(g.at(0, j));
@@ -102,8 +104,8 @@ TEST(Structure, PointLoadAndConstraintsAndEnergyBalance) {
 
 TEST(Structure, StableStepIsTssfacTimesTheElementStep) {
   fem::Model m = membrane_square(4);
-  m.tssfac = 0.5;
-  Structure s(std::move(m));
+  const double tssfac = 0.5;
+  Structure s(std::move(m), {}, tssfac);
   // Square quads of side 1/4: L = A / longest side = 0.25.
   const double c = std::sqrt(1e6 / (1000.0 * (1.0 - 0.09)));
   EXPECT_NEAR(s.stable_time_step(), 0.5 * 0.25 / c, 1e-12);

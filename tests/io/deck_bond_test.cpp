@@ -49,9 +49,9 @@ Lines base() {
 }
 
 TEST(DeckBond, FieldsLandInTheModel) {
-  const Deck d = parse_deck(join(base()), "b.k");
-  ASSERT_EQ(d.model.bonds.size(), 1u);
-  const BondDefinition& b = d.model.bonds[0];
+  const world::WorldModel d = parse_deck(join(base()), "b.k");
+  ASSERT_EQ(d.dem.bonds.size(), 1u);
+  const BondDefinition& b = d.dem.bonds[0];
   EXPECT_EQ(b.parts, std::vector<int32_t>{0});
   EXPECT_EQ(b.pbn, 1e8);
   EXPECT_EQ(b.pbs, 0.5);
@@ -67,8 +67,8 @@ TEST(DeckBond, DefaultsAndNodeSets) {
   Lines l = base();
   l[18] = fixed_card10({"7", "0"});
   l[19] = fixed_card10({"1e8", "0.5"});
-  const Deck d = parse_deck(join(l), "b.k");
-  const BondDefinition& b = d.model.bonds[0];
+  const world::WorldModel d = parse_deck(join(l), "b.k");
+  const BondDefinition& b = d.dem.bonds[0];
   EXPECT_EQ(b.nodes, (std::vector<int64_t>{1, 2}));
   EXPECT_EQ(b.sfa, 1.0);
   EXPECT_EQ(b.bendsf, 1.0);
@@ -78,15 +78,15 @@ TEST(DeckBond, DefaultsAndNodeSets) {
 
 TEST(DeckBond, Parallel) {
   Lines l = base();
-  EXPECT_FALSE(parse_deck(join(l), "b.k").model.bonds[0].parallel);  // blank: no contact
-  l[18] = fixed_card10({"2", "3", "", "", "", "", "1"});             // PARALLEL, columns 61-70
-  EXPECT_TRUE(parse_deck(join(l), "b.k").model.bonds[0].parallel);
+  EXPECT_FALSE(parse_deck(join(l), "b.k").dem.bonds[0].parallel);  // blank: no contact
+  l[18] = fixed_card10({"2", "3", "", "", "", "", "1"});           // PARALLEL, columns 61-70
+  EXPECT_TRUE(parse_deck(join(l), "b.k").dem.bonds[0].parallel);
   l[18] = fixed_card10({"2", "3", "", "", "", "", "0"});
-  EXPECT_FALSE(parse_deck(join(l), "b.k").model.bonds[0].parallel);
+  EXPECT_FALSE(parse_deck(join(l), "b.k").dem.bonds[0].parallel);
   l[18] = fixed_card10({"2", "3", "", "", "", "", "2"});
   EXPECT_TRUE(contains(error_of(l), "bad.k:19: *DEFINE_DE_BOND: field PARALLEL = 2")) << error_of(l);
   l[18] = "2,3,1,0,,,1";  // free format
-  EXPECT_TRUE(parse_deck(join(l), "b.k").model.bonds[0].parallel);
+  EXPECT_TRUE(parse_deck(join(l), "b.k").dem.bonds[0].parallel);
 }
 
 // The same spheres bonded by *DEFINE_DE_HBOND (lines 18-20): card 1 SID,
@@ -134,9 +134,9 @@ Lines with_crack_shells(Lines l) {
 TEST(DeckHbond, Defaults) {
   Lines l = hbond({"2", "3"}, {});
   l.pop_back();  // card 2 may be left out: all its fields have defaults
-  const Deck d = parse_deck(join(l), "b.k");
-  ASSERT_EQ(d.model.bonds.size(), 1u);
-  const BondDefinition& b = d.model.bonds[0];
+  const world::WorldModel d = parse_deck(join(l), "b.k");
+  ASSERT_EQ(d.dem.bonds.size(), 1u);
+  const BondDefinition& b = d.dem.bonds[0];
   EXPECT_EQ(b.law, BondDefinition::Law::Moduli);
   EXPECT_EQ(b.parts, std::vector<int32_t>{0});
   EXPECT_EQ(b.dim, 3);
@@ -151,9 +151,9 @@ TEST(DeckHbond, Defaults) {
   EXPECT_EQ(b.bondr, 1.05);
   EXPECT_EQ(b.alpha, 0.0);
   // Zeros take the defaults too.
-  const Deck dz =
+  const world::WorldModel dz =
       parse_deck(join(hbond({"2", "3", "0", "0", "0", "0", "0"}, {"0", "0", "0", "0", "0", "0"})), "b.k");
-  const BondDefinition& z = dz.model.bonds[0];
+  const BondDefinition& z = dz.dem.bonds[0];
   EXPECT_EQ(z.dim, 3);
   EXPECT_EQ(z.pbk_sf, 1.0);
   EXPECT_EQ(z.pbs_sf, 1.0);
@@ -162,8 +162,8 @@ TEST(DeckHbond, Defaults) {
 
 TEST(DeckHbond, GivenValues) {
   Lines l = hbond({"7", "0", "3", "0", "0.6", "", "1"}, {"0.8", "1.2", "30", "45", "1.2", "0.05"});
-  const Deck db = parse_deck(join(l), "b.k");
-  const BondDefinition& b = db.model.bonds[0];
+  const world::WorldModel db = parse_deck(join(l), "b.k");
+  const BondDefinition& b = db.dem.bonds[0];
   EXPECT_EQ(b.law, BondDefinition::Law::Moduli);
   EXPECT_EQ(b.nodes, (std::vector<int64_t>{1, 2}));
   EXPECT_EQ(b.dim, 3);
@@ -179,8 +179,8 @@ TEST(DeckHbond, GivenValues) {
   l = hbond({"2", "3", "2", "", "0.9", "0.004"}, {"", "", "12"});
   l[17] = "*DEFINE_DE_HBOND_TITLE";
   l.insert(l.begin() + 18, "plate bonds");
-  const Deck dp = parse_deck(join(l), "b.k");
-  const BondDefinition& p = dp.model.bonds[0];
+  const world::WorldModel dp = parse_deck(join(l), "b.k");
+  const BondDefinition& p = dp.dem.bonds[0];
   EXPECT_EQ(p.dim, 2);
   EXPECT_EQ(p.thick, 0.004);
   EXPECT_EQ(p.pack, 0.9);
@@ -193,19 +193,19 @@ TEST(DeckHbond, BothKeywordsInDeckOrder) {
   const Lines bond = {"*DEFINE_DE_BOND", fixed_card10({"7", "0", "", "", "", "", "1"}),
                       fixed_card10({"1e8", "0.5"})};
   l.insert(l.end(), bond.begin(), bond.end());
-  const Deck d = parse_deck(join(l), "b.k");
-  ASSERT_EQ(d.model.bonds.size(), 2u);
-  EXPECT_EQ(d.model.bonds[0].law, BondDefinition::Law::Moduli);
-  EXPECT_EQ(d.model.bonds[0].frgk, 5.0);
-  EXPECT_FALSE(d.model.bonds[0].parallel);
-  EXPECT_EQ(d.model.bonds[1].law, BondDefinition::Law::Parallel);
-  EXPECT_EQ(d.model.bonds[1].pbn, 1e8);
-  EXPECT_TRUE(d.model.bonds[1].parallel);
+  const world::WorldModel d = parse_deck(join(l), "b.k");
+  ASSERT_EQ(d.dem.bonds.size(), 2u);
+  EXPECT_EQ(d.dem.bonds[0].law, BondDefinition::Law::Moduli);
+  EXPECT_EQ(d.dem.bonds[0].frgk, 5.0);
+  EXPECT_FALSE(d.dem.bonds[0].parallel);
+  EXPECT_EQ(d.dem.bonds[1].law, BondDefinition::Law::Parallel);
+  EXPECT_EQ(d.dem.bonds[1].pbn, 1e8);
+  EXPECT_TRUE(d.dem.bonds[1].parallel);
 }
 
 TEST(DeckHbond, PrecrackTriangles) {
-  const Deck d = parse_deck(join(with_crack_shells(hbond({"2", "3", "", "5"}, {}))), "b.k");
-  const std::vector<std::array<Vec3, 3>>& t = d.model.bonds.at(0).precrack;
+  const world::WorldModel d = parse_deck(join(with_crack_shells(hbond({"2", "3", "", "5"}, {}))), "b.k");
+  const std::vector<std::array<Vec3, 3>>& t = d.dem.bonds.at(0).precrack;
   ASSERT_EQ(t.size(), 3u);  // quad 21: two; triangle 22: one
   const Vec3 x11{0.001, -0.01, -0.01}, x12{0.001, 0.012, -0.01}, x13{0.001, 0.012, 0.01},
       x14{0.001, -0.01, 0.01};
@@ -223,7 +223,7 @@ TEST(DeckHbond, PrecrackTriangles) {
   // *SET_SHELL is read as *SET_SHELL_LIST.
   Lines l = with_crack_shells(hbond({"2", "3", "", "5"}, {}));
   l[37] = "*SET_SHELL";
-  EXPECT_EQ(parse_deck(join(l), "b.k").model.bonds.at(0).precrack.size(), 3u);
+  EXPECT_EQ(parse_deck(join(l), "b.k").dem.bonds.at(0).precrack.size(), 3u);
 }
 
 TEST(DeckHbond, ErrorsNameTheLineAndField) {
@@ -312,8 +312,8 @@ std::string last_glstat(const std::filesystem::path& dir, const std::string& col
 TEST_F(DeckBondRun, APrecrackOnAHeldRigidPartRuns) {
   RunOptions opt;
   opt.out_dir = dir.string();
-  const Deck deck = parse_deck(join(with_crack_shells(hbond({"2", "3", "", "5"}, {}))), "b.k");
-  ASSERT_EQ(deck.model.bonds.at(0).precrack.size(), 3u);
+  const world::WorldModel deck = parse_deck(join(with_crack_shells(hbond({"2", "3", "", "5"}, {}))), "b.k");
+  ASSERT_EQ(deck.dem.bonds.at(0).precrack.size(), 3u);
   const Summary s = run_case(deck, opt);
   ASSERT_EQ(s.status, "ok") << s.message;
   EXPECT_EQ(last_glstat(dir, "bonds"), "0");

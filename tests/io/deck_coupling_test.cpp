@@ -100,9 +100,9 @@ Lines coupling_deck(const Lines& cards) {
   return with(block);
 }
 
-Deck parse(const Lines& lines) { return parse_deck(join(lines), "dc.k"); }
+world::WorldModel parse(const Lines& lines) { return parse_deck(join(lines), "dc.k"); }
 
-const CouplingDefinition& only(const Deck& d) {
+const CouplingDefinition& only(const world::WorldModel& d) {
   EXPECT_EQ(d.couplings.size(), 1u);
   return d.couplings.at(0);
 }
@@ -141,7 +141,7 @@ void expect_full(const CouplingDefinition& c) {
 }
 
 TEST(DeckCoupling, FixedFormatFieldsLandInTheDefinition) {
-  const Deck d = parse(coupling_deck({
+  const world::WorldModel d = parse(coupling_deck({
       "$    DESID    SURFID    DESTYP   SURFTYP",
       fixed_card10({"5", "6", "2", "0"}),
       "$    FRICS     FRICD      DAMP     BSORT      LCVX      LCVY      LCVZ     WEARC",
@@ -169,15 +169,15 @@ TEST(DeckCoupling, OlderFieldNamesReadTheSamePositions) {
 }
 
 TEST(DeckCoupling, TitleCardComesFirst) {
-  const Deck d = parse(with({"*DEFINE_DE_TO_SURFACE_COUPLING_TITLE", "hopper wall", "5,6,2,0",
-                             "0.3,0.1,0.2,50,7,8,0,0", "2.0,0.5,0,0.1,0.9"}));
+  const world::WorldModel d = parse(with({"*DEFINE_DE_TO_SURFACE_COUPLING_TITLE", "hopper wall", "5,6,2,0",
+                                          "0.3,0.1,0.2,50,7,8,0,0", "2.0,0.5,0,0.1,0.9"}));
   expect_full(only(d));
 }
 
 TEST(DeckCoupling, Defaults) {
   for (const Lines& cards : {Lines{"11,1,1,1"}, Lines{"11,1,1,1", ""}, Lines{"11,1,1,1", "0,0,0,0,0,0,0,0"},
                              Lines{"11,1,1,1", "", "0,,0,0,0"}, Lines{"11,1,1,1", "", ""}}) {
-    const Deck d = parse(coupling_deck(cards));
+    const world::WorldModel d = parse(coupling_deck(cards));
     const CouplingDefinition& c = only(d);
     EXPECT_DOUBLE_EQ(c.frics, 0.0);
     EXPECT_DOUBLE_EQ(c.fricd, 0.0);
@@ -218,7 +218,7 @@ TEST(DeckCoupling, EachSurfaceTarget) {
 }
 
 TEST(DeckCoupling, CouplingsKeepDeckOrder) {
-  const Deck d = parse(with(
+  const world::WorldModel d = parse(with(
       {"*DEFINE_DE_TO_SURFACE_COUPLING", "3,4,3,1", "*DEFINE_DE_TO_SURFACE_COUPLING", "2,1,3,1", "0.5"}));
   ASSERT_EQ(d.couplings.size(), 2u);
   EXPECT_EQ(d.couplings[0].spheres, (std::vector<int64_t>{12, 13}));
@@ -229,26 +229,26 @@ TEST(DeckCoupling, CouplingsKeepDeckOrder) {
 }
 
 TEST(DeckCoupling, BeltCurvesAreTheFeModelsCurves) {
-  const Deck d = parse(coupling_deck({"1,1,0,1", "0,0,0,0,8,0,7"}));
+  const world::WorldModel d = parse(coupling_deck({"1,1,0,1", "0,0,0,0,8,0,7"}));
   const CouplingDefinition& c = only(d);
-  ASSERT_EQ(d.fem.curves.size(), 2u);
+  ASSERT_EQ(d.loading.curves.size(), 2u);
   EXPECT_EQ(c.lcvx, 1);
   EXPECT_EQ(c.lcvy, -1);
   EXPECT_EQ(c.lcvz, 0);
-  EXPECT_EQ(d.fem.curves[static_cast<size_t>(c.lcvx)].id, 8);
-  EXPECT_EQ(d.fem.curves[static_cast<size_t>(c.lcvz)].id, 7);
-  EXPECT_EQ(d.model.curves[static_cast<size_t>(c.lcvx)].id, 8);
+  EXPECT_EQ(d.loading.curves[static_cast<size_t>(c.lcvx)].id, 8);
+  EXPECT_EQ(d.loading.curves[static_cast<size_t>(c.lcvz)].id, 7);
+  EXPECT_EQ(d.loading.curves[static_cast<size_t>(c.lcvx)].id, 8);
 }
 
 TEST(DeckCoupling, ADeckWithoutTheKeywordHasNoCouplings) {
-  const Deck d = parse(base());
+  const world::WorldModel d = parse(base());
   EXPECT_TRUE(d.couplings.empty());
   EXPECT_TRUE(d.warnings.empty());
 }
 
 TEST(DeckCoupling, AnEmptySphereTargetWarns) {
   // Sphere part 9 has no spheres: a coupling of nothing, kept, with a warning.
-  const Deck d = parse(with({"*PART", "no balls", "9,0,1"}, coupling_deck({"9,1,3,1"})));
+  const world::WorldModel d = parse(with({"*PART", "no balls", "9,0,1"}, coupling_deck({"9,1,3,1"})));
   EXPECT_TRUE(only(d).spheres.empty());
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_TRUE(contains(d.warnings[0], "dc.k:" + std::to_string(kCard1))) << d.warnings[0];

@@ -53,7 +53,7 @@ Lines replaced(int line, const std::string& text, Lines lines = base()) {
   return lines;
 }
 
-Deck parse(const Lines& lines) { return parse_deck(join(lines), "fe.k"); }
+world::WorldModel parse(const Lines& lines) { return parse_deck(join(lines), "fe.k"); }
 
 // 1-based line of the first line equal to `text`.
 int line_of(const Lines& lines, const std::string& text) {
@@ -70,11 +70,11 @@ std::string at(const Lines& lines, const std::string& text, const std::string& k
 // --- shells, sections, parts ----------------------------------------------
 
 TEST(DeckFem, ShellDeckParsesIntoTheFeModel) {
-  const Deck d = parse(base());
+  const world::WorldModel d = parse(base());
   const fem::Model& m = d.fem;
   EXPECT_TRUE(d.warnings.empty());
-  EXPECT_EQ(d.particles.size(), 0u);  // no spheres: still a valid deck
-  EXPECT_TRUE(d.model.parts.empty());
+  EXPECT_EQ(d.spheres.size(), 0u);  // no spheres: still a valid deck
+  EXPECT_TRUE(d.dem.parts.empty());
   EXPECT_EQ(m.node_id, (std::vector<int64_t>{1, 2, 3, 4, 5}));
   EXPECT_DOUBLE_EQ(m.x0[4].x, 2.0);
   EXPECT_DOUBLE_EQ(m.x0[2].y, 1.0);
@@ -106,21 +106,19 @@ TEST(DeckFem, ShellDeckParsesIntoTheFeModel) {
   EXPECT_TRUE(b.triangle(1));
   EXPECT_FALSE(b.triangle(0));
   EXPECT_DOUBLE_EQ(b.thickness[0], 0.01);  // T2..T4 blank: T1
-  EXPECT_DOUBLE_EQ(m.tssfac, 0.9);
+  EXPECT_DOUBLE_EQ(d.time.tssfac, 0.9);
   EXPECT_TRUE(m.constraints.empty());
-  EXPECT_TRUE(m.body_loads.empty());
+  EXPECT_TRUE(d.loading.body_loads.empty());
 }
 
 TEST(DeckFem, SphereOnlyDeckLeavesTheFeModelEmpty) {
-  const Deck d = parse({"*KEYWORD", "*CONTROL_TERMINATION", "1.0", "*MAT_ELASTIC", "1,2500,1e7,0.3", "*PART",
-                        "p", "1,0,1", "*NODE", "1,0,0,0", "*ELEMENT_DISCRETE_SPHERE", "1,1,0,0,0.01",
-                        "*LOAD_BODY_Z", "0,9.81", "*END"});
-  EXPECT_EQ(d.particles.size(), 1u);
+  const world::WorldModel d = parse(
+      {"*KEYWORD", "*CONTROL_TERMINATION", "1.0", "*MAT_ELASTIC", "1,2500,1e7,0.3", "*PART", "p", "1,0,1",
+       "*NODE", "1,0,0,0", "*ELEMENT_DISCRETE_SPHERE", "1,1,0,0,0.01", "*LOAD_BODY_Z", "0,9.81", "*END"});
+  EXPECT_EQ(d.spheres.size(), 1u);
   EXPECT_EQ(d.fem.nodes(), 0u);
   EXPECT_TRUE(d.fem.parts.empty());
   EXPECT_TRUE(d.fem.materials.empty());
-  EXPECT_TRUE(d.fem.body_loads.empty());
-  EXPECT_TRUE(d.fem.curves.empty());
 }
 
 TEST(DeckFem, ElementShellFixedAndFreeFormat) {
@@ -186,11 +184,11 @@ TEST(DeckFem, HourglassOfAPart) {
 TEST(DeckFem, SpheresAndShellsSideBySide) {
   const Lines lines = with({"*SECTION_SOLID", "2", "*PART", "balls", "2,2,1", "*NODE", "10,0,0,1",
                             "*ELEMENT_DISCRETE_SPHERE", "10,2,0,0,0.05"});
-  const Deck d = parse(lines);
-  ASSERT_EQ(d.model.parts.size(), 1u);
-  EXPECT_EQ(d.model.parts[0].id, 2);
-  EXPECT_EQ(d.particles.size(), 1u);
-  EXPECT_EQ(d.particles.part[0], 0);
+  const world::WorldModel d = parse(lines);
+  ASSERT_EQ(d.dem.parts.size(), 1u);
+  EXPECT_EQ(d.dem.parts[0].id, 2);
+  EXPECT_EQ(d.spheres.size(), 1u);
+  EXPECT_EQ(d.spheres.part[0], 0);
   ASSERT_EQ(d.fem.parts.size(), 1u);
   EXPECT_EQ(d.fem.parts[0].id, 1);
   EXPECT_EQ(d.fem.nodes(), 5u);  // node 10 is a sphere, not an FE node
@@ -424,9 +422,10 @@ TEST(DeckFemErrors, SpcOnARigidNode) {
 }
 
 TEST(DeckFem, LoadNodePointAndSet) {
-  const fem::Model m = parse(with({"*DEFINE_CURVE", "5", "0,0", "1,1", "*SET_NODE_LIST", "4", "3,5",
-                                   "*LOAD_NODE_POINT", "2,3,5,-2.5", "4,6", "*LOAD_NODE_SET", "4,1,0,3.0"}))
-                           .fem;
+  const world::WorldModel d =
+      parse(with({"*DEFINE_CURVE", "5", "0,0", "1,1", "*SET_NODE_LIST", "4", "3,5", "*LOAD_NODE_POINT",
+                  "2,3,5,-2.5", "4,6", "*LOAD_NODE_SET", "4,1,0,3.0"}));
+  const fem::Model& m = d.fem;
   ASSERT_EQ(m.point_loads.size(), 4u);
   EXPECT_EQ(m.point_loads[0].node, 1);
   EXPECT_EQ(m.point_loads[0].dof, 3);
@@ -440,8 +439,8 @@ TEST(DeckFem, LoadNodePointAndSet) {
   EXPECT_EQ(m.point_loads[3].node, 4);
   EXPECT_EQ(m.point_loads[3].dof, 1);
   EXPECT_DOUBLE_EQ(m.point_loads[3].scale, 3.0);
-  ASSERT_EQ(m.curves.size(), 1u);  // the deck's curves, same indices
-  EXPECT_EQ(m.curves[0].id, 5);
+  ASSERT_EQ(d.loading.curves.size(), 1u);  // the deck's curves, same indices
+  EXPECT_EQ(d.loading.curves[0].id, 5);
 }
 
 TEST(DeckFemErrors, LoadNodeUnsupportedDofAndCurve) {
@@ -531,32 +530,31 @@ TEST(DeckFemErrors, PrescribedMotionChecks) {
 }
 
 TEST(DeckFem, BodyLoadsReachTheFeParts) {
-  const Deck d =
+  const world::WorldModel d =
       parse(with({"*DEFINE_CURVE", "1", "0,1", "*LOAD_BODY_Z", "1,9.81", "*LOAD_BODY_X", "0,2.0"}));
-  ASSERT_EQ(d.fem.body_loads.size(), 2u);
-  EXPECT_EQ(d.fem.body_loads[0].axis, 2);
-  EXPECT_EQ(d.fem.body_loads[0].curve, 0);
-  EXPECT_DOUBLE_EQ(d.fem.body_loads[0].scale, 9.81);
-  EXPECT_EQ(d.fem.body_loads[1].axis, 0);
-  EXPECT_EQ(d.fem.body_loads[1].curve, -1);
-  const Vec3 g = d.fem.body_acceleration(0.0);  // LS-DYNA's sign, as the DEM
-  const Vec3 g_dem = d.model.body_acceleration(0.0);
+  ASSERT_EQ(d.loading.body_loads.size(), 2u);
+  EXPECT_EQ(d.loading.body_loads[0].axis, 2);
+  EXPECT_EQ(d.loading.body_loads[0].curve, 0);
+  EXPECT_DOUBLE_EQ(d.loading.body_loads[0].scale, 9.81);
+  EXPECT_EQ(d.loading.body_loads[1].axis, 0);
+  EXPECT_EQ(d.loading.body_loads[1].curve, -1);
+  const Vec3 g = d.loading.body_acceleration(0.0);  // LS-DYNA's sign, for the DEM and the FE parts alike
+  const Vec3 g_dem = d.loading.body_acceleration(0.0);
   EXPECT_DOUBLE_EQ(g.z, -9.81);
   EXPECT_DOUBLE_EQ(g.x, -2.0);
   EXPECT_DOUBLE_EQ(g.z, g_dem.z);
 }
 
 TEST(DeckFem, DampingGlobalAndTimestep) {
-  const Deck d = parse(
+  const world::WorldModel d = parse(
       with({"*DEFINE_CURVE", "4", "0,1", "*DAMPING_GLOBAL", "4,0.5,1.0", "*CONTROL_TIMESTEP", "0,0.6"}));
   EXPECT_EQ(d.fem.damping.curve, 0);
   EXPECT_DOUBLE_EQ(d.fem.damping.value, 0.5);
-  EXPECT_DOUBLE_EQ(d.fem.tssfac, 0.6);
-  EXPECT_DOUBLE_EQ(d.model.time.tssfac, 0.6);
+  EXPECT_DOUBLE_EQ(d.time.tssfac, 0.6);
   ASSERT_EQ(d.warnings.size(), 1u);  // STX is ignored
   EXPECT_TRUE(contains(d.warnings[0], "*DAMPING_GLOBAL")) << d.warnings[0];
   EXPECT_TRUE(contains(d.warnings[0], "STX")) << d.warnings[0];
-  const Deck plain = parse(with({"*DAMPING_GLOBAL", "0,2.0"}));
+  const world::WorldModel plain = parse(with({"*DAMPING_GLOBAL", "0,2.0"}));
   EXPECT_EQ(plain.fem.damping.curve, -1);
   EXPECT_DOUBLE_EQ(plain.fem.damping.value, 2.0);
   EXPECT_TRUE(plain.warnings.empty());
@@ -572,22 +570,22 @@ TEST(DeckFem, InitialVelocityOfASetAllNodesAndExemptions) {
   extra.insert(extra.end(), {"*SET_NODE_LIST", "1", "2,3", "*SET_NODE_LIST", "2", "3", "*INITIAL_VELOCITY",
                              "1,2", "1,2,3,0,0,4", "-1,0,0", "*INITIAL_VELOCITY", "0", "0,0,-5"});
   // the second card (all nodes) first sets every node, later cards win: order in the deck
-  const Deck d = parse(with(extra));
+  const world::WorldModel d = parse(with(extra));
   const fem::Model& m = d.fem;
   for (size_t i = 0; i < m.nodes(); ++i) EXPECT_DOUBLE_EQ(m.v0[i].z, -5.0) << i;
-  EXPECT_DOUBLE_EQ(d.particles.v[0].z, -5.0);  // spheres too
+  EXPECT_DOUBLE_EQ(d.spheres.v[0].z, -5.0);  // spheres too
   // a set with exemptions alone
   extra = spheres;
   extra.insert(extra.end(), {"*SET_NODE_LIST", "1", "2,3,10", "*SET_NODE_LIST", "2", "3", "*INITIAL_VELOCITY",
                              "1,2", "1,2,3,0,0,4", "-1,0,0"});
-  const Deck e = parse(with(extra));
+  const world::WorldModel e = parse(with(extra));
   EXPECT_DOUBLE_EQ(e.fem.v0[1].x, 1.0);
   EXPECT_DOUBLE_EQ(e.fem.v0[1].z, 3.0);
   EXPECT_DOUBLE_EQ(e.fem.w0[1].z, 4.0);
   EXPECT_DOUBLE_EQ(e.fem.v0[2].x, -1.0);  // node 3: exempted, card 3
   EXPECT_EQ(norm2(e.fem.w0[2]), 0.0);
   EXPECT_EQ(norm2(e.fem.v0[0]), 0.0);
-  EXPECT_DOUBLE_EQ(e.particles.v[0].y, 2.0);
+  EXPECT_DOUBLE_EQ(e.spheres.v[0].y, 2.0);
 }
 
 TEST(DeckFem, InitialVelocityNodeOfAnFeNode) {
@@ -738,14 +736,14 @@ Lines complete_deck() {
 }
 
 TEST(DeckFem, CompleteDeck) {
-  const Deck d = parse(complete_deck());
+  const world::WorldModel d = parse(complete_deck());
   const fem::Model& m = d.fem;
   EXPECT_EQ(d.title, "membrane, plate and a ball");
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_TRUE(contains(d.warnings[0], "ignored 1 unsupported keyword(s): *DATABASE_NODOUT")) << d.warnings[0];
-  EXPECT_EQ(d.particles.size(), 1u);
-  ASSERT_EQ(d.model.parts.size(), 1u);
-  EXPECT_EQ(d.model.parts[0].id, 3);
+  EXPECT_EQ(d.spheres.size(), 1u);
+  ASSERT_EQ(d.dem.parts.size(), 1u);
+  EXPECT_EQ(d.dem.parts[0].id, 3);
   EXPECT_EQ(m.nodes(), 13u);
   ASSERT_EQ(m.parts.size(), 2u);
   EXPECT_EQ(m.parts[0].formulation, fem::Formulation::Membrane);
@@ -766,11 +764,11 @@ TEST(DeckFem, CompleteDeck) {
   ASSERT_EQ(m.motions.size(), 1u);
   EXPECT_EQ(m.motions[0].rigid_part, 1);
   EXPECT_EQ(m.motions[0].curve, 1);
-  ASSERT_EQ(m.body_loads.size(), 1u);
-  EXPECT_DOUBLE_EQ(m.body_acceleration(0.0).z, -9.81);
-  EXPECT_DOUBLE_EQ(m.tssfac, 0.8);
-  EXPECT_EQ(m.curves.size(), 2u);
-  EXPECT_NO_THROW(m.validate());
+  ASSERT_EQ(d.loading.body_loads.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.loading.body_acceleration(0.0).z, -9.81);
+  EXPECT_DOUBLE_EQ(d.time.tssfac, 0.8);
+  EXPECT_EQ(d.loading.curves.size(), 2u);
+  EXPECT_NO_THROW(m.validate(d.loading));
 }
 
 }  // namespace
@@ -784,9 +782,10 @@ namespace {
 Lines rigid_sheet() { return replaced(5, "1,1000,1e6,0.3", replaced(4, "*MAT_RIGID", with({}, base()))); }
 
 TEST(DeckFem, RigidShapeBoxAndCylinder) {
-  const Deck d = parse(with({"*DEMFEM_RIGID_SHAPE", "1,1,0.5,0.5,-0.1", "0,0,1,1,0,0", "1.0,1.0,0.2",
-                             "*DEMFEM_RIGID_SHAPE", "1,2,0.5,0.5,-0.5", "0,0,2", "0.3,0.8"},
-                            rigid_sheet()));
+  const world::WorldModel d =
+      parse(with({"*DEMFEM_RIGID_SHAPE", "1,1,0.5,0.5,-0.1", "0,0,1,1,0,0", "1.0,1.0,0.2",
+                  "*DEMFEM_RIGID_SHAPE", "1,2,0.5,0.5,-0.5", "0,0,2", "0.3,0.8"},
+                 rigid_sheet()));
   ASSERT_EQ(d.fem.shapes.size(), 2u);
   const fem::RigidShape& box = d.fem.shapes[0];
   EXPECT_EQ(box.part, 0);

@@ -51,9 +51,9 @@ Lines base() {
 }
 
 TEST(DeckSources, FieldsLandInTheModel) {
-  const Deck d = parse_deck(join(base()), "src.k");
-  ASSERT_EQ(d.model.injections.size(), 1u);
-  const Injection& in = d.model.injections[0];
+  const world::WorldModel d = parse_deck(join(base()), "src.k");
+  ASSERT_EQ(d.dem.injections.size(), 1u);
+  const Injection& in = d.dem.injections[0];
   EXPECT_EQ(in.part, 0);
   EXPECT_EQ(in.centre.z, 0.5);
   EXPECT_EQ(in.length_x, 0.05);
@@ -65,19 +65,19 @@ TEST(DeckSources, FieldsLandInTheModel) {
   EXPECT_EQ(in.t_end, 0.1);
   EXPECT_EQ(in.radii, Injection::Radii::Gaussian);
   EXPECT_EQ(in.seed, 11u);
-  EXPECT_EQ(d.model.first_injected_id, 41);
-  ASSERT_TRUE(d.model.active_region.active);
-  EXPECT_DOUBLE_EQ(d.model.active_region.lo.z, 0.2 - 0.1 * 0.4);  // ZM times the box's length
-  EXPECT_DOUBLE_EQ(d.model.active_region.hi.z, 0.6 + 0.1 * 0.4);
-  EXPECT_EQ(d.model.active_region.lo.x, -0.1);
+  EXPECT_EQ(d.dem.first_injected_id, 41);
+  ASSERT_TRUE(d.dem.active_region.active);
+  EXPECT_DOUBLE_EQ(d.dem.active_region.lo.z, 0.2 - 0.1 * 0.4);  // ZM times the box's length
+  EXPECT_DOUBLE_EQ(d.dem.active_region.hi.z, 0.6 + 0.1 * 0.4);
+  EXPECT_EQ(d.dem.active_region.lo.x, -0.1);
 }
 
 TEST(DeckSources, DefaultsWithoutCard3) {
   Lines l = base();
   l.erase(l.begin() + 17);
-  const Deck d = parse_deck(join(l), "src.k");
-  EXPECT_EQ(d.model.injections[0].radii, Injection::Radii::Uniform);
-  EXPECT_EQ(d.model.injections[0].seed, 1u);  // the injection's number
+  const world::WorldModel d = parse_deck(join(l), "src.k");
+  EXPECT_EQ(d.dem.injections[0].radii, Injection::Radii::Uniform);
+  EXPECT_EQ(d.dem.injections[0].seed, 1u);  // the injection's number
 }
 
 TEST(DeckSources, ErrorsNameTheLineAndField) {

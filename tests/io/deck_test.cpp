@@ -109,18 +109,17 @@ std::string full_deck() {
 }
 
 TEST(Deck, TitleControlsAndOutputs) {
-  const Deck d = parse_deck(full_deck(), "full.k");
-  const Model& m = d.model;
+  const world::WorldModel d = parse_deck(full_deck(), "full.k");
   EXPECT_EQ(d.title, "unit deck");
-  EXPECT_DOUBLE_EQ(m.time.end_time, 0.5);
-  EXPECT_DOUBLE_EQ(m.time.dtinit, 1e-5);
-  EXPECT_DOUBLE_EQ(m.time.tssfac, 0.8);
-  EXPECT_DOUBLE_EQ(m.output.glstat_dt, 1e-3);
-  EXPECT_DOUBLE_EQ(m.output.d3plot_dt, 2e-3);
+  EXPECT_DOUBLE_EQ(d.time.end_time, 0.5);
+  EXPECT_DOUBLE_EQ(d.time.dtinit, 1e-5);
+  EXPECT_DOUBLE_EQ(d.time.tssfac, 0.8);
+  EXPECT_DOUBLE_EQ(d.output.glstat_dt, 1e-3);
+  EXPECT_DOUBLE_EQ(d.output.d3plot_dt, 2e-3);
 }
 
 TEST(Deck, DiscreteElementControlAndModel) {
-  const DeControl& de = parse_deck(full_deck(), "full.k").model.de;
+  const DeControl& de = parse_deck(full_deck(), "full.k").dem.de;
   EXPECT_DOUBLE_EQ(de.ndamp, 0.2);
   EXPECT_DOUBLE_EQ(de.tdamp, 0.1);
   EXPECT_DOUBLE_EQ(de.fric, 0.4);
@@ -136,11 +135,11 @@ TEST(Deck, DiscreteElementControlAndModel) {
   EXPECT_EQ(de.law, NormalLaw::Hertz);
   EXPECT_DOUBLE_EQ(de.cor, 0.6);
   EXPECT_DOUBLE_EQ(de.frict, 0.15);
-  EXPECT_DOUBLE_EQ(parse_deck(full_deck(), "full.k").model.skin_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(parse_deck(full_deck(), "full.k").dem.skin_fraction, 0.5);
 }
 
 TEST(Deck, Domain) {
-  const Domain& dom = parse_deck(full_deck(), "full.k").model.domain;
+  const Domain& dom = parse_deck(full_deck(), "full.k").dem.domain;
   EXPECT_TRUE(dom.bounded);
   EXPECT_EQ(dom.lo.x, -1.0);
   EXPECT_EQ(dom.hi.x, 1.0);
@@ -154,7 +153,7 @@ TEST(Deck, Domain) {
 }
 
 TEST(Deck, MaterialsAndParts) {
-  const Model m = parse_deck(full_deck(), "full.k").model;
+  const Model m = parse_deck(full_deck(), "full.k").dem;
   ASSERT_EQ(m.materials.size(), 2u);
   EXPECT_EQ(m.materials[0].id, 1);
   EXPECT_DOUBLE_EQ(m.materials[0].density, 2500.0);
@@ -172,8 +171,8 @@ TEST(Deck, MaterialsAndParts) {
 }
 
 TEST(Deck, SpheresMassInertiaAndVelocity) {
-  const Deck d = parse_deck(full_deck(), "full.k");
-  const Particles& p = d.particles;
+  const world::WorldModel d = parse_deck(full_deck(), "full.k");
+  const Particles& p = d.spheres;
   ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p.id, (std::vector<int64_t>{1, 2, 3, 4}));
   EXPECT_EQ(p.part, (std::vector<int32_t>{0, 0, 1, 1}));
@@ -208,7 +207,7 @@ TEST(Deck, SpheresMassInertiaAndVelocity) {
 }
 
 TEST(Deck, BodyLoadAndCurve) {
-  const Model m = parse_deck(full_deck(), "full.k").model;
+  const Loading m = parse_deck(full_deck(), "full.k").loading;
   ASSERT_EQ(m.curves.size(), 1u);
   const Curve& c = m.curves[0];
   EXPECT_EQ(c.id, 1);
@@ -227,7 +226,7 @@ TEST(Deck, BodyLoadAndCurve) {
 }
 
 TEST(Deck, WallsNormalTailToHeadAndNodeSet) {
-  const Model m = parse_deck(full_deck(), "full.k").model;
+  const Model m = parse_deck(full_deck(), "full.k").dem;
   ASSERT_EQ(m.walls.size(), 2u);
   const PlanarWall& floor = m.walls[0];
   EXPECT_EQ(floor.point.z, 0.0);
@@ -243,7 +242,7 @@ TEST(Deck, WallsNormalTailToHeadAndNodeSet) {
 }
 
 TEST(Deck, UnknownKeywordsInOneWarning) {
-  const Deck d = parse_deck(full_deck(), "full.k");
+  const world::WorldModel d = parse_deck(full_deck(), "full.k");
   ASSERT_EQ(d.warnings.size(), 1u);
   const std::string& w = d.warnings[0];
   EXPECT_TRUE(contains(w, "ignored 2 ")) << w;
@@ -291,16 +290,16 @@ std::string error_with(int line, const std::string& text) {
 }
 
 TEST(DeckErrors, MinimalDeckIsValid) {
-  const Deck d = parse_deck(join(minimal()), "ok.k");
-  EXPECT_EQ(d.particles.size(), 2u);
+  const world::WorldModel d = parse_deck(join(minimal()), "ok.k");
+  EXPECT_EQ(d.spheres.size(), 2u);
   EXPECT_TRUE(d.warnings.empty());
   // defaults of what it leaves out
-  EXPECT_DOUBLE_EQ(d.model.de.normk, 0.01);
-  EXPECT_DOUBLE_EQ(d.model.de.sheark, 2.0 / 7.0);
-  EXPECT_EQ(d.model.de.law, NormalLaw::Linear);
-  EXPECT_DOUBLE_EQ(d.model.time.tssfac, 0.9);
-  EXPECT_FALSE(d.model.domain.bounded);
-  EXPECT_DOUBLE_EQ(d.model.body_acceleration(0.0).z, -9.81);
+  EXPECT_DOUBLE_EQ(d.dem.de.normk, 0.01);
+  EXPECT_DOUBLE_EQ(d.dem.de.sheark, 2.0 / 7.0);
+  EXPECT_EQ(d.dem.de.law, NormalLaw::Linear);
+  EXPECT_DOUBLE_EQ(d.time.tssfac, 0.9);
+  EXPECT_FALSE(d.dem.domain.bounded);
+  EXPECT_DOUBLE_EQ(d.loading.body_acceleration(0.0).z, -9.81);
 }
 
 TEST(DeckErrors, MissingNode) {
@@ -406,8 +405,8 @@ TEST(DeckFile, ReadFromFileAndMissingFile) {
     std::ofstream out(path);
     out << full_deck();
   }
-  const Deck d = read_deck(path);
-  EXPECT_EQ(d.particles.size(), 4u);
+  const world::WorldModel d = read_deck(path);
+  EXPECT_EQ(d.spheres.size(), 4u);
   EXPECT_EQ(d.title, "unit deck");
   const std::string missing = (dir / "nope.k").string();
   try {
@@ -448,12 +447,12 @@ TEST(Deck, BlankPartHeadingAndSpacingLines) {
       "*PART\n\n1,0,1\n\n\n"
       "*NODE\n1,0,0,0\n\n2,0.1,0,0\n"
       "*ELEMENT_DISCRETE_SPHERE\n1,1,0,0,0.01\n2,1,0,0,0.01\n\n*END\n";
-  const Deck d = parse_deck(deck, "blank.k");
-  ASSERT_EQ(d.model.parts.size(), 1u);
-  EXPECT_EQ(d.model.parts[0].id, 1);
-  EXPECT_EQ(d.model.parts[0].title, "");
-  ASSERT_EQ(d.particles.size(), 2u);
-  EXPECT_DOUBLE_EQ(d.particles.x[1].x, 0.1);
+  const world::WorldModel d = parse_deck(deck, "blank.k");
+  ASSERT_EQ(d.dem.parts.size(), 1u);
+  EXPECT_EQ(d.dem.parts[0].id, 1);
+  EXPECT_EQ(d.dem.parts[0].title, "");
+  ASSERT_EQ(d.spheres.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.spheres.x[1].x, 0.1);
 }
 
 }  // namespace

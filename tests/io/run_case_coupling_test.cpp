@@ -78,8 +78,8 @@ TEST_F(RunCaseCoupling, SiloOfTheHopperFlowExampleFillsFromItsSource) {
   // examples/hopper_flow, its first 0.15 s: the source fills the closed
   // silo (5 kg/s); the beads that landed push on the gate or the bottom and
   // none has left (the sink is below the orifice).
-  Deck deck = read_deck(std::string(DEMFEM_SOURCE_DIR) + "/examples/hopper_flow/silo_D05.k");
-  deck.model.time.end_time = 0.15;
+  world::WorldModel deck = read_deck(std::string(DEMFEM_SOURCE_DIR) + "/examples/hopper_flow/silo_D05.k");
+  deck.time.end_time = 0.15;
   const Summary s = run_case(std::move(deck), {dir.string(), false, nullptr});
   ASSERT_EQ(s.status, "ok") << s.message;
   EXPECT_EQ(s.couplings, 2);

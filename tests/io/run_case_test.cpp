@@ -234,9 +234,9 @@ TEST_F(RunCase, BlowUpInABoxNeverThrows) {
                "*RIGIDWALL_PLANAR\n0\n0,0,0,1,0,0\n*RIGIDWALL_PLANAR\n0\n0.01,0,0,0,0,0\n"
                "*RIGIDWALL_PLANAR\n0\n0,0,0,0,1,0\n*RIGIDWALL_PLANAR\n0\n0,0.01,0,0,0,0\n"
                "*RIGIDWALL_PLANAR\n0\n0,0,0,0,0,1\n*RIGIDWALL_PLANAR\n0\n0,0,0.01,0,0,0\n");
-  const Deck deck = parse_deck(text, "box.k");
-  ASSERT_EQ(deck.particles.size(), 8u);
-  ASSERT_EQ(deck.model.walls.size(), 6u);
+  const world::WorldModel deck = parse_deck(text, "box.k");
+  ASSERT_EQ(deck.spheres.size(), 8u);
+  ASSERT_EQ(deck.dem.walls.size(), 6u);
   Summary s;
   ASSERT_NO_THROW(s = run_case(deck, {dir.string(), false, nullptr}));
   EXPECT_EQ(s.status, "error") << s.message;

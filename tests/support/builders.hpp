@@ -16,8 +16,21 @@ inline Model one_material(double density, double youngs, double poisson) {
   p.id = 1;
   p.material = 0;
   m.parts.push_back(p);
-  m.time.end_time = 1.0;
   return m;
+}
+
+// A fixed time step (DTINIT), for Simulation(model, spheres, loading, time).
+inline TimeControl fixed_step(double dt) {
+  TimeControl t;
+  t.dtinit = dt;
+  return t;
+}
+
+// Constant gravity g toward -z (a *LOAD_BODY_Z of SF = g).
+inline Loading gravity(double g) {
+  Loading l;
+  l.body_loads.push_back({2, -1, g});
+  return l;
 }
 
 inline double sphere_mass(double r, double density) {

@@ -23,15 +23,18 @@ struct CoupledRun {
 
   // `def.spheres` empty: every sphere is coupled; `def.surface_parts` empty:
   // every FE part is the surface. `dt` <= 0: the smallest of the DEM's, the
-  // structure's and the coupling's stable steps, as run_case takes it.
+  // structure's and the coupling's stable steps, as run_case takes it. The
+  // DEM and the structure may have loadings of their own here (a World
+  // gives both the one of its model).
   CoupledRun(Model dem_model, Particles spheres, fem::Model fem_model, coupling::CouplingDefinition def,
-             double dt, coupling::BroadPhaseKind kind = coupling::BroadPhaseKind::FclTree) {
+             double dt, coupling::BroadPhaseKind kind = coupling::BroadPhaseKind::FclTree,
+             Loading dem_loading = {}, Loading fem_loading = {}, TimeControl time = {}) {
     if (def.spheres.empty()) def.spheres = spheres.id;
     if (def.surface_parts.empty())
       for (size_t k = 0; k < fem_model.parts.size(); ++k)
         def.surface_parts.push_back(static_cast<int32_t>(k));
-    dem.emplace(std::move(dem_model), std::move(spheres));
-    fem.emplace(std::move(fem_model));
+    dem.emplace(std::move(dem_model), std::move(spheres), std::move(dem_loading), time);
+    fem.emplace(std::move(fem_model), std::move(fem_loading), time.tssfac);
     coupling.emplace(std::move(def), *dem, *fem, kind);
     if (!(dt > 0.0)) dt = std::min({dem->dt(), fem->stable_time_step(), coupling->stable_time_step(*dem)});
     dem->set_time_step(dt);

@@ -22,9 +22,11 @@ namespace {
 
 constexpr double kRho = 2500.0, kEb = 1e8, kG = 9.81;
 
+// Gravity on every bonded run below.
+const Loading kGravity = test::gravity(kG);
+
 Model bonded(double alpha) {
   Model m = test::one_material(kRho, 1e8, 0.25);
-  m.body_loads.push_back({2, -1, kG});
   m.de.ndamp = 0.5;
   BondDefinition b;
   b.parts = {0};
@@ -45,7 +47,7 @@ double column_modulus(double r, int n) {
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) test::add_sphere(p, m, id++, r, {2 * r * i, 2 * r * j, r + 2 * r * k});
-  Simulation sim(m, p);
+  Simulation sim(m, p, kGravity);
   const double mass = test::sphere_mass(r, kRho);
   // Settle: the column's period is about 4 L / c; 60 of them.
   const double c = std::sqrt(kEb / kRho);
@@ -116,7 +118,7 @@ TEST(BondedSolid, ChainOnTwoSupportsSagsAsABeam) {
   m.walls.push_back({{0, 0, 0}, {0, 0, 1}, 0.0, {1, n}});
   Particles p;
   for (int i = 0; i < n; ++i) test::add_sphere(p, m, i + 1, r, {2 * r * i, 0, r});
-  Simulation sim(m, p);
+  Simulation sim(m, p, kGravity);
   const double mass = test::sphere_mass(r, kRho), span = 2 * r * (n - 1);
   const double w = mass * n * kG / (span + 2 * r);  // weight per length of the chain
   const double bending = kEb * std::numbers::pi * std::pow(r, 4) / 4.0;
@@ -146,7 +148,7 @@ TEST(BondedSolid, CantileverChainBendsAsABeam) {
   Model m = bonded(0.0);
   Particles p;
   for (int i = 0; i < n; ++i) test::add_sphere(p, m, i + 1, r, {2 * r * i, 0, 0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, kGravity);
   const double mass = test::sphere_mass(r, kRho), length = 2 * r * (n - 1);
   const double bending = kEb * std::numbers::pi * std::pow(r, 4) / 4.0;
   double expected = 0.0;

@@ -30,7 +30,8 @@ TEST(CouplingContact, RollingAcrossASharedEdgeHasNoForceJump) {
   // Two coplanar triangles (a unit square split along its diagonal), a
   // sphere resting on it and rolling across the diagonal.
   Model m = sphere_model();
-  m.body_loads.push_back({2, -1, kG});
+  Loading dem_loading;
+  dem_loading.body_loads.push_back({2, -1, kG});
   const double r = 5e-3;
   Particles p;
   // Rolling without slip along +y (w_x = -v / r), 2 cm below the diagonal y = x.
@@ -39,7 +40,8 @@ TEST(CouplingContact, RollingAcrossASharedEdgeHasNoForceJump) {
   CouplingDefinition def;
   def.frics = 0.5;
   def.damp = 0.5;
-  CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(1.0, 1, 0.0, true), def, 5e-6);
+  CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(1.0, 1, 0.0, true), def, 5e-6,
+                 coupling::BroadPhaseKind::FclTree, std::move(dem_loading));
   const double mg = run.dem->particles().mass(0) * kG;
   // Settle the normal contact first (1 ms), then watch the crossing.
   for (int k = 0; k < 2000; ++k) ASSERT_EQ(run.step(), Status::Ok);
@@ -82,13 +84,15 @@ TEST(CouplingContact, SlidingOverAVertexOfSixTrianglesGivesOneContact) {
                   static_cast<int32_t>(1 + (k + 1) % 6)},
                  1e-3);
   Model m = sphere_model();
-  m.body_loads.push_back({2, -1, kG});
+  Loading dem_loading;
+  dem_loading.body_loads.push_back({2, -1, kG});
   const double r = 5e-3;
   Particles p;
   test::add_sphere(p, m, 1, r, {-0.02, 0.0, r + 5e-4}, {0.8, 0.0, 0.0});  // the fan's shells are 1 mm
   CouplingDefinition def;  // frictionless: it slides straight over the centre vertex
   def.damp = 0.5;
-  CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 5e-6);
+  CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 5e-6, coupling::BroadPhaseKind::FclTree,
+                 std::move(dem_loading), {}, {});
   int most = 0;
   for (int k = 0; k < 20000; ++k) {
     ASSERT_EQ(run.step(), Status::Ok);
@@ -154,7 +158,8 @@ TEST(CouplingContact, FastSphereNeverMissesAThinMovingShell) {
     up.rigid_part = part;
     up.dof = 3;
     up.vad = 0;
-    fm.curves.push_back(test::curve(1, {0.0, 1.0}, {5.0, 5.0}));
+    Loading fem_loading;
+    fem_loading.curves.push_back(test::curve(1, {0.0, 1.0}, {5.0, 5.0}));
     up.curve = 0;
     fm.motions.push_back(up);
     for (int dof : {1, 2, 5, 6, 7}) {
@@ -172,7 +177,8 @@ TEST(CouplingContact, FastSphereNeverMissesAThinMovingShell) {
     CouplingDefinition def;
     def.bsort = 100000;
     def.damp = 0.1;
-    CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 2e-7, kind);
+    CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 2e-7, kind, {}, std::move(fem_loading),
+                   {});
     for (int k = 0; k < 6000; ++k) ASSERT_EQ(run.step(), Status::Ok);
     const double plate_z = run.fem->rigid_bodies()[0].centre().z;
     const Particles& q = run.dem->particles();

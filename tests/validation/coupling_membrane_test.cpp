@@ -92,7 +92,8 @@ Settled settle(int n, double damp) {
   const int32_t mi = fm.add_material(test::elastic(1, kMembraneDensity, kMembraneE, kMembraneNu));
   const int32_t part = fm.add_part(test::part(1, mi, fem::Formulation::Membrane));
   const test::Grid g = test::add_plate(fm, part, kSide, kSide, n, n, kThickness);
-  fm.curves.push_back(test::curve(1, {0.0, kStretchRamp, 1e9}, {0.0, 1.0, 1.0}));
+  Loading fem_loading;
+  fem_loading.curves.push_back(test::curve(1, {0.0, kStretchRamp, 1e9}, {0.0, 1.0, 1.0}));
   std::vector<int32_t> edge, left;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
@@ -117,9 +118,10 @@ Settled settle(int n, double damp) {
   Model m = test::one_material(kSphereDensity, kSphereE, 0.3);
   m.de.law = NormalLaw::Linear;
   m.de.normk = 0.01;
-  m.curves.push_back(
+  Loading dem_loading;
+  dem_loading.curves.push_back(
       test::curve(1, {0.0, kGravityStart, kGravityStart + kGravityRamp, 1e9}, {0.0, 0.0, 1.0, 1.0}));
-  m.body_loads.push_back({2, 0, kG});
+  dem_loading.body_loads.push_back({2, 0, kG});
   Particles p;
   // Touching the membrane's surface, which lies t/2 above its mid-plane (SFT = 1).
   const double z0 = kRadius + 0.5 * kThickness;
@@ -131,7 +133,8 @@ Settled settle(int n, double damp) {
   def.damp = damp;
   // The step run_case would take: the smallest of the DEM's, the membrane's
   // and the coupling's (which the light membrane nodes limit).
-  CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 0.0);
+  CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 0.0, coupling::BroadPhaseKind::FclTree,
+                 std::move(dem_loading), std::move(fem_loading), {});
   res.dt = run.dem->dt();
   res.node_mass = run.fem->nodal_mass()[centre];
   auto reaction = [&](const std::vector<int32_t>& nodes) {
@@ -270,14 +273,16 @@ TEST(CouplingMembrane, SphereInAShallowValleyIsCarriedByBothFaces) {
     fm.add_shell(2, part, {a1, a2, b2, b1}, thickness);
     Model m = test::one_material(2500.0, 1e7, 0.3);
     m.de.law = NormalLaw::Linear;
-    m.body_loads.push_back({2, -1, kG});
+    Loading dem_loading;
+    dem_loading.body_loads.push_back({2, -1, kG});
     Particles p;
     // Touching both faces' surfaces (half the thickness above their mid-planes).
     test::add_sphere(p, m, 1, r, {0.0, 0.0, (r + 0.5 * thickness) / std::cos(theta)});
     const double mg = p.mass(0) * kG;
     CouplingDefinition def;
     def.damp = 0.5;
-    CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 5e-6);
+    CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 5e-6, coupling::BroadPhaseKind::FclTree,
+                   std::move(dem_loading), {}, {});
     for (int k = 0; k < 20000; ++k) ASSERT_EQ(run.step(), Status::Ok);  // 0.1 s: settled
     double worst_lateral = 0.0, worst_vertical = 0.0;
     int fewest = 2, flips = 0;

@@ -72,13 +72,15 @@ Outcome run_pyramid(double mu_ss, double mu_sw, double end_time, Floor floor = F
   m.de.ndamp = 0.5;
   m.de.tdamp = 0.5;
   m.de.fric = mu_ss;
-  m.curves.push_back(test::curve(1, {0.0, kRamp}, {0.0, 1.0}));
-  m.body_loads.push_back({2, 0, kG});
+  Loading dem_loading;
+  dem_loading.curves.push_back(test::curve(1, {0.0, kRamp}, {0.0, 1.0}));
+  dem_loading.body_loads.push_back({2, 0, kG});
   // Fixed step: 1/40 of the stiffest (floor) contact's period, as pebble_test.cpp.
   const double mass = test::sphere_mass(kR, kRho);
   const double kn_floor = m.materials[0].bulk_modulus() * kR * m.de.normk;
   const double dt = std::numbers::pi * std::sqrt(mass / kn_floor) / 40.0;
-  m.time.dtinit = dt;
+  TimeControl time;
+  time.dtinit = dt;
 
   // The floor's contact surface lies half the plate's thickness above its mid-plane z = 0.
   const double z0 = kPlateHalfThickness;
@@ -99,7 +101,8 @@ Outcome run_pyramid(double mu_ss, double mu_sw, double end_time, Floor floor = F
   CouplingDefinition def;
   def.frics = mu_sw;
   def.damp = 0.5;
-  CoupledRun run(std::move(m), std::move(p), floor_plate(floor), def, dt);
+  CoupledRun run(std::move(m), std::move(p), floor_plate(floor), def, dt, coupling::BroadPhaseKind::FclTree,
+                 std::move(dem_loading), {}, time);
 
   auto top = [&]() -> size_t {
     const Particles& q = run.dem->particles();

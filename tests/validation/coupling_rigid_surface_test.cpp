@@ -31,14 +31,16 @@ Model sphere_model(NormalLaw law, double density = 2500.0, double youngs = 1e7, 
 TEST(CouplingRigidSurface, RestingSphereCarriesExactlyItsWeight) {
   for (NormalLaw law : {NormalLaw::Linear, NormalLaw::Hertz}) {
     Model m = sphere_model(law);
-    m.body_loads.push_back({2, -1, kG});
+    Loading dem_loading;
+    dem_loading.body_loads.push_back({2, -1, kG});
     Particles p;
     const double r = 5e-3;
     test::add_sphere(p, m, 1, r, {0.01, 0.0, r + kPlateHalfThickness});
     const double mg = p.mass(0) * kG;
     CouplingDefinition def;
     def.damp = 0.5;
-    CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(0.1, 4), def, 2e-6);
+    CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(0.1, 4), def, 2e-6,
+                   coupling::BroadPhaseKind::FclTree, std::move(dem_loading));
     for (int k = 0; k < 40000; ++k) ASSERT_EQ(run.step(), Status::Ok) << run.coupling->last_error();
     // At rest the contact carries m g; the plate receives it downward.
     const Vec3 f = run.surface_force();
@@ -97,7 +99,8 @@ struct InclineResult {
 
 InclineResult incline(double theta, double frics, double fricd, double damp = 0.7) {
   Model m = sphere_model(NormalLaw::Linear);
-  m.body_loads.push_back({2, -1, kG});
+  Loading dem_loading;
+  dem_loading.body_loads.push_back({2, -1, kG});
   Particles p;
   const double r = 5e-3;
   // Resting on the tilted plane (normal (sin, 0, cos)) at its centre.
@@ -107,7 +110,8 @@ InclineResult incline(double theta, double frics, double fricd, double damp = 0.
   def.frics = frics;
   def.fricd = fricd;
   def.damp = damp;
-  CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(0.4, 8, theta), def, 5e-6);
+  CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(0.4, 8, theta), def, 5e-6,
+                 coupling::BroadPhaseKind::FclTree, std::move(dem_loading));
   const Vec3 down{std::cos(theta), 0.0, -std::sin(theta)};
   std::vector<double> t, v;
   InclineResult res{0.0, 0.0, 0.0, 0.0};
@@ -158,16 +162,19 @@ TEST(CouplingRigidSurface, InclineRollsAtFiveSeventhsGSinTheta) {
 TEST(CouplingRigidSurface, BeltSlidesUntilRollingAtTwoSeventhsOfItsSpeed) {
   const double V = 0.5, mu = 0.3, r = 5e-3;
   Model m = sphere_model(NormalLaw::Linear);
-  m.body_loads.push_back({2, -1, kG});
+  Loading dem_loading;
+  dem_loading.body_loads.push_back({2, -1, kG});
   Particles p;
   test::add_sphere(p, m, 1, r, {0.0, 0.0, r + kPlateHalfThickness});
   fem::Model belt = test::fixed_rigid_plate(2.0, 4);
-  belt.curves.push_back(test::curve(1, {0.0, 10.0}, {V, V}));
+  Loading fem_loading;
+  fem_loading.curves.push_back(test::curve(1, {0.0, 10.0}, {V, V}));
   CouplingDefinition def;
   def.frics = mu;
   def.damp = 0.3;
   def.lcvx = 0;
-  CoupledRun run(std::move(m), std::move(p), std::move(belt), def, 5e-6);
+  CoupledRun run(std::move(m), std::move(p), std::move(belt), def, 5e-6, coupling::BroadPhaseKind::FclTree,
+                 std::move(dem_loading), std::move(fem_loading), {});
   const double t_slip = V / (3.5 * mu * kG);
   double t_end = -1.0;
   const int steps = static_cast<int>(2.0 * t_slip / 5e-6);

@@ -52,7 +52,8 @@ Model sphere_model(NormalLaw law, double density, double youngs, double poisson)
 TEST(CouplingShape, SphereOnABoxOrACylinderCarriesExactlyItsWeight) {
   for (auto kind : {fem::RigidShape::Kind::Box, fem::RigidShape::Kind::Cylinder}) {
     Model m = sphere_model(NormalLaw::Linear, 2500.0, 1e7, 0.3);
-    m.body_loads.push_back({2, -1, kG});
+    Loading dem_loading;
+    dem_loading.body_loads.push_back({2, -1, kG});
     Particles p;
     const double r = 5e-3;
     test::add_sphere(p, m, 1, r, {0.03, -0.02, r});
@@ -60,7 +61,8 @@ TEST(CouplingShape, SphereOnABoxOrACylinderCarriesExactlyItsWeight) {
     CouplingDefinition def;
     def.damp = 0.5;
     def.frics = 0.3;
-    CoupledRun run(std::move(m), std::move(p), rigid_part_with_shape(kind, true), def, 2e-6);
+    CoupledRun run(std::move(m), std::move(p), rigid_part_with_shape(kind, true), def, 2e-6,
+                   coupling::BroadPhaseKind::FclTree, std::move(dem_loading));
     for (int k = 0; k < 40000; ++k) ASSERT_EQ(run.step(), Status::Ok) << run.coupling->last_error();
     const Vec3 f = run.surface_force();
     std::printf("%s: force on the shape %.12e, m g %.12e, %lld contact(s)\n",

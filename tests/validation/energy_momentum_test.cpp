@@ -59,7 +59,8 @@ Simulation elastic_gas(NormalLaw law, uint64_t seed, double tssfac) {
   m.de.cor = 1.0;
   m.de.ndamp = 0.0;
   m.de.fric = 0.0;
-  m.time.tssfac = tssfac;
+  TimeControl time;
+  time.tssfac = tssfac;
   m.domain.bounded = true;
   m.domain.lo = {0.0, 0.0, 0.0};
   m.domain.hi = {box, box, box};
@@ -75,7 +76,7 @@ Simulation elastic_gas(NormalLaw law, uint64_t seed, double tssfac) {
         const Vec3 v{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
         test::add_sphere(p, m, id++, r, x, v);
       }
-  return Simulation(m, p);
+  return Simulation(m, p, {}, time);
 }
 
 struct EnergyRun {

@@ -33,7 +33,8 @@ Structure pressurised_sphere(const fem::Material& mat, int n, bool triangles, do
   const int32_t mi = m.add_material(mat);
   const int32_t part = m.add_part(test::part(1, mi, Formulation::Membrane));
   const auto segments = test::add_cube_sphere(m, part, kR, n, kT, triangles);
-  m.curves.push_back(test::curve(1, {0.0, ramp, 1e9}, {0.0, 1.0, 1.0}));
+  Loading loading;
+  loading.curves.push_back(test::curve(1, {0.0, ramp, 1e9}, {0.0, 1.0, 1.0}));
   for (const auto& seg : segments) {
     fem::SegmentPressure sp;
     sp.node = seg;
@@ -42,7 +43,7 @@ Structure pressurised_sphere(const fem::Material& mat, int n, bool triangles, do
     m.pressures.push_back(sp);
   }
   m.damping.value = damping;
-  return Structure(std::move(m));
+  return Structure(std::move(m), std::move(loading));
 }
 
 // The breathing mode of a membrane sphere: omega^2 = 2 E / (rho R^2 (1 - nu)).

@@ -60,8 +60,9 @@ TEST(FemRigid, FreeTumblingConservesAngularMomentumAndEnergy) {
 
 TEST(FemRigid, FallingBoxFollowsFreeFallExactly) {
   fem::Model m = rigid_box();
-  m.body_loads.push_back({2, -1, 9.81});
-  Structure s(std::move(m));
+  Loading loading;
+  loading.body_loads.push_back({2, -1, 9.81});
+  Structure s(std::move(m), loading);
   s.set_time_step(1e-4);
   const Vec3 c0 = s.rigid_bodies()[0].centre();
   const double e_scale = s.rigid_bodies()[0].mass() * 9.81 * 0.5 * 9.81 * 0.01;  // m g h at t = 0.1
@@ -84,8 +85,9 @@ TEST(FemRigid, PrescribedDisplacementAndSpinFollowTheirCurves) {
   const int32_t part = m.add_part(test::part(1, mat, Formulation::BelytschkoTsay));
   test::add_plate(m, part, 0.4, 0.2, 4, 2, 2e-3);
   // x displacement: up 5 mm in 0.01 s, hold, back; spin about z at 2 rad/s.
-  m.curves.push_back(test::curve(1, {0.0, 0.01, 0.02, 0.03}, {0.0, 5e-3, 5e-3, -1e-3}));
-  m.curves.push_back(test::curve(2, {0.0, 1.0}, {2.0, 2.0}));
+  Loading loading;
+  loading.curves.push_back(test::curve(1, {0.0, 0.01, 0.02, 0.03}, {0.0, 5e-3, 5e-3, -1e-3}));
+  loading.curves.push_back(test::curve(2, {0.0, 1.0}, {2.0, 2.0}));
   fem::PrescribedMotion dx;
   dx.rigid_part = part;
   dx.dof = 1;
@@ -97,9 +99,9 @@ TEST(FemRigid, PrescribedDisplacementAndSpinFollowTheirCurves) {
   wz.vad = 0;
   wz.curve = 1;
   m.motions.push_back(wz);
-  Structure s(std::move(m));
+  Structure s(std::move(m), loading);
   s.set_time_step(1e-5);
-  const Curve& c = s.model().curves[0];
+  const Curve& c = s.loading().curves[0];
   const Vec3 c0 = s.rigid_bodies()[0].centre();
   double worst = 0.0;
   for (int k = 0; k < 3000; ++k) {
@@ -118,9 +120,10 @@ TEST(FemRigid, CentreOfMassConstraintHoldsTranslation) {
   m.materials[0].cmo = 1;
   m.materials[0].con1 = 7;  // no translation
   m.materials[0].con2 = 4;  // rotation about z only (x and y fixed)
-  m.body_loads.push_back({2, -1, 9.81});
+  Loading loading;
+  loading.body_loads.push_back({2, -1, 9.81});
   for (Vec3& v : m.v0) v = {1.0, 0.0, 0.0};
-  Structure s(std::move(m));
+  Structure s(std::move(m), loading);
   s.set_time_step(1e-4);
   const Vec3 c0 = s.rigid_bodies()[0].centre();
   for (int k = 0; k < 100; ++k) ASSERT_EQ(s.step(), Status::Ok);

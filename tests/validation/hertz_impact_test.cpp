@@ -74,7 +74,8 @@ Measured impact(const Sample& mat, double cor, bool wall) {
   const double e_eff = mat.youngs / (2.0 * (1.0 - mat.poisson * mat.poisson));
   const double m_eff = wall ? mass : 0.5 * mass;
   const double r_eff = wall ? kR : 0.5 * kR;
-  m.time.dtinit = hertz_time(m_eff, r_eff, e_eff, kV) / kStepsPerContact;
+  TimeControl time;
+  time.dtinit = hertz_time(m_eff, r_eff, e_eff, kV) / kStepsPerContact;
 
   Particles p;
   const double gap = 1e-4 * kR;
@@ -88,7 +89,7 @@ Measured impact(const Sample& mat, double cor, bool wall) {
     test::add_sphere(p, m, 1, kR, {0.0, 0.0, 0.0}, {0.5 * kV, 0.0, 0.0});
     test::add_sphere(p, m, 2, kR, {2.0 * kR + gap, 0.0, 0.0}, {-0.5 * kV, 0.0, 0.0});
   }
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   // Overlap and separating speed along the line of centres; find spheres by id.
   auto state = [&](double& overlap, double& vsep) {
     const Particles& q = sim.particles();

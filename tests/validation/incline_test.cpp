@@ -63,7 +63,8 @@ Result run(const Case& c) {
   g.axis = 2;
   g.curve = -1;
   g.scale = kG;
-  m.body_loads.push_back(g);
+  Loading loading;
+  loading.body_loads.push_back(g);
   // The plane through the origin tilted about y: normal (sin, 0, cos); the
   // steepest descent is s = (cos, 0, -sin), along which gravity pulls g sin(theta).
   const Vec3 n{std::sin(kTheta), 0.0, std::cos(kTheta)};
@@ -90,10 +91,11 @@ Result run(const Case& c) {
     const double kn = 2.0 * y * std::sqrt(kR * d0);  // tangent stiffness dF/dd
     t_contact = std::numbers::pi * std::sqrt(mass / kn);
   }
-  m.time.dtinit = t_contact / 50.0;
+  TimeControl time;
+  time.dtinit = t_contact / 50.0;
   Particles p;
   test::add_sphere(p, m, 1, kR, (kR - d0) * n);
-  Simulation sim(m, p);
+  Simulation sim(m, p, loading, time);
 
   const double settle = 0.02, end = 0.12;  // s
   std::vector<double> ts, vs;
@@ -195,13 +197,13 @@ TEST(InclineDeck, RollsAtFiveSeventhsGSinTheta) {
                 "*NODE\n1, %.17g, 0.0, %.17g\n"
                 "*ELEMENT_DISCRETE_SPHERE\n1, 1, 0.0, 0.0, %.17g\n*END\n",
                 dt, kRho, kE, kNu, kG, n.x, n.z, x0.x, x0.z, kR);
-  io::Deck d = io::parse_deck(deck, "incline.k");
-  ASSERT_EQ(d.particles.size(), 1u);
-  ASSERT_EQ(d.model.walls.size(), 1u);
-  Simulation sim(d.model, d.particles);
+  world::WorldModel d = io::parse_deck(deck, "incline.k");
+  ASSERT_EQ(d.spheres.size(), 1u);
+  ASSERT_EQ(d.dem.walls.size(), 1u);
+  Simulation sim(d.dem, d.spheres, d.loading, d.time);
   const Vec3 s{std::cos(kTheta), 0.0, -std::sin(kTheta)};
   std::vector<double> ts, vs;
-  while (sim.time() < d.model.time.end_time) {
+  while (sim.time() < d.time.end_time) {
     ASSERT_EQ(sim.step(), Status::Ok);
     if (sim.time() >= 0.02) {
       ts.push_back(sim.time());

@@ -21,9 +21,16 @@ constexpr double kRho = 2500.0, kG = 9.81, kRate = 0.05;
 
 // A source 0.5 m up, spheres of 1-2 mm falling out of an active region
 // that ends 0.3 m below it.
+// Gravity on every run below; the end time as the decks give it.
+const Loading kGravity = test::gravity(kG);
+TimeControl end_time() {
+  TimeControl t;
+  t.end_time = 1.0;
+  return t;
+}
+
 Model source_model(uint64_t seed = 3) {
   Model m = test::one_material(kRho, 1e7, 0.3);
-  m.body_loads.push_back({2, -1, kG});
   m.de.ndamp = 0.3;
   Injection in;
   in.part = 0;
@@ -36,12 +43,11 @@ Model source_model(uint64_t seed = 3) {
   in.seed = seed;
   m.injections.push_back(in);
   m.active_region = {true, {-0.1, -0.1, 0.2}, {0.1, 0.1, 0.6}};
-  m.time.end_time = 1.0;
   return m;
 }
 
 TEST(Injection, MassMatchesTheRateWithoutOverlapAtInsertion) {
-  Simulation sim(source_model(), Particles{});
+  Simulation sim(source_model(), Particles{}, kGravity, end_time());
   int64_t next_new = 1;  // ids at or above it are new since the last check
   double worst_overlap = 0.0;
   int64_t checked = 0;
@@ -91,7 +97,7 @@ TEST(Injection, IdsAreUniqueStableAndAboveTheDecksNodes) {
   Particles p;
   test::add_sphere(p, m, 7, 2e-3, {0.05, 0.05, 0.3});  // resting out of the stream's way
   m.walls.push_back({{0, 0, 0.298}, {0, 0, 1}, 0.0, {7}});
-  Simulation sim(m, p);
+  Simulation sim(m, p, kGravity, end_time());
   std::vector<int64_t> seen;
   while (sim.time() < 0.1) ASSERT_EQ(sim.step(), Status::Ok);
   std::vector<int64_t> ids = sim.particles().id;
@@ -104,9 +110,7 @@ TEST(Injection, IdsAreUniqueStableAndAboveTheDecksNodes) {
 
 TEST(ActiveRegion, SpheresLeavingAreDeletedAndWeighed) {
   Model m = test::one_material(kRho, 1e7, 0.3);
-  m.body_loads.push_back({2, -1, kG});
   m.active_region = {true, {-1, -1, 0.0}, {1, 1, 1}};
-  m.time.end_time = 1.0;
   Particles p;
   double mass = 0.0;
   for (int k = 0; k < 10; ++k) {
@@ -115,7 +119,7 @@ TEST(ActiveRegion, SpheresLeavingAreDeletedAndWeighed) {
   }
   test::add_sphere(p, m, 99, 1e-3, {0.5, 0.5, 0.5});  // held by a wall inside the region
   m.walls.push_back({{0, 0, 0.499}, {0, 0, 1}, 0.0, {99}});
-  Simulation sim(m, p);
+  Simulation sim(m, p, kGravity, end_time());
   // All ten are below z = 0 after sqrt(2 * 0.15 / g) = 0.175 s.
   while (sim.time() < 0.25) ASSERT_EQ(sim.step(), Status::Ok);
   EXPECT_EQ(sim.removed(), 10);
@@ -126,7 +130,7 @@ TEST(ActiveRegion, SpheresLeavingAreDeletedAndWeighed) {
 
 TEST(Injection, TheSameSeedGivesTheSameBitsAnotherSeedOthers) {
   auto run = [](uint64_t seed) {
-    Simulation sim(source_model(seed), Particles{});
+    Simulation sim(source_model(seed), Particles{}, kGravity, end_time());
     for (int k = 0; k < 2000; ++k) EXPECT_EQ(sim.step(), Status::Ok);
     std::vector<std::pair<int64_t, Vec3>> state;
     for (size_t i = 0; i < sim.size(); ++i) state.emplace_back(sim.particles().id[i], sim.particles().x[i]);
@@ -159,7 +163,8 @@ TEST(Injection, SpheresInjectedIntoACoupledPartAreCoupled) {
   def.sphere_parts = {0};
   def.damp = 0.5;
   def.frics = 0.5;
-  test::CoupledRun run(m, Particles{}, test::fixed_rigid_plate(0.3, 6), def, 0.0);
+  test::CoupledRun run(m, Particles{}, test::fixed_rigid_plate(0.3, 6), def, 0.0,
+                       coupling::BroadPhaseKind::FclTree, kGravity, {}, end_time());
   while (run.dem->time() < 0.6) ASSERT_EQ(run.step(), Status::Ok) << run.dem->last_error();
   const Simulation& sim = *run.dem;
   ASSERT_GT(sim.injected(), 20);

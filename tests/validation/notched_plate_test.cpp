@@ -64,7 +64,8 @@ PlateResult notched_plate(double r) {
   def.precrack.push_back({Vec3{-r, middle, -z}, Vec3{kNotch, middle, -z}, Vec3{kNotch, middle, z}});
   def.precrack.push_back({Vec3{-r, middle, -z}, Vec3{kNotch, middle, z}, Vec3{-r, middle, z}});
   m.bonds.push_back(def);
-  m.time.end_time = 1.0;
+  TimeControl time;
+  time.end_time = 1.0;
   // The grips: the two rows at the top and bottom, pulled apart at v_grip
   // each; every sphere starts at the uniform strain rate's velocity.
   const double v_grip = 0.5, rate = v_grip / middle;
@@ -78,7 +79,7 @@ PlateResult notched_plate(double r) {
     if (at[i].y < 1.5 * r) grip[i + 1] = -1;
     if (at[i].y > top - 1.5 * r) grip[i + 1] = 1;
   }
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   PlateResult out;
   out.spheres = sim.size();
   out.bonds = sim.bonds().size();

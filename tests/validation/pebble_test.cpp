@@ -68,9 +68,10 @@ Outcome run_pyramid(double mu_ss, double mu_sw, double end_time) {
   ramp.id = 1;
   ramp.abscissa = {0.0, kRamp};
   ramp.ordinate = {0.0, 1.0};
-  m.curves.push_back(ramp);
+  Loading loading;
+  loading.curves.push_back(ramp);
   g.curve = 0;
-  m.body_loads.push_back(g);
+  loading.body_loads.push_back(g);
   PlanarWall floor;
   floor.point = {0.0, 0.0, 0.0};
   floor.normal = {0.0, 0.0, 1.0};
@@ -79,7 +80,8 @@ Outcome run_pyramid(double mu_ss, double mu_sw, double end_time) {
   // Fixed step: 1/40 of the stiffest (wall) contact's period.
   const double mass = test::sphere_mass(kR, kRho);
   const double kn_wall = m.materials[0].bulk_modulus() * kR * m.de.normk;
-  m.time.dtinit = std::numbers::pi * std::sqrt(mass / kn_wall) / 40.0;
+  TimeControl time;
+  time.dtinit = std::numbers::pi * std::sqrt(mass / kn_wall) / 40.0;
 
   Particles p;
   int64_t id = 1;
@@ -87,7 +89,7 @@ Outcome run_pyramid(double mu_ss, double mu_sw, double end_time) {
     for (double sy : {-1.0, 1.0}) test::add_sphere(p, m, id++, kR, {sx * kR, sy * kR, kR});
   const double z_top = kR * (1.0 + std::numbers::sqrt2);
   test::add_sphere(p, m, 5, kR, {0.0, 0.0, z_top});
-  Simulation sim(m, p);
+  Simulation sim(m, p, loading, time);
 
   auto top = [&]() -> size_t {
     const Particles& q = sim.particles();

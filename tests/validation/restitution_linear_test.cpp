@@ -95,13 +95,14 @@ TEST_P(LinearRestitution, SphereSphere) {
   const double mass = test::sphere_mass(kR, kRho);
   const double m_eff = 0.5 * mass;
   const double t_c = contact_duration(kn, m_eff, z);
-  m.time.dtinit = t_c / kStepsPerContact;
+  TimeControl time;
+  time.dtinit = t_c / kStepsPerContact;
 
   Particles p;
   const double gap = 1e-3 * kR;
   test::add_sphere(p, m, 1, kR, {0.0, 0.0, 0.0}, {0.5 * kV, 0.0, 0.0});
   test::add_sphere(p, m, 2, kR, {2.0 * kR + gap, 0.0, 0.0}, {-0.5 * kV, 0.0, 0.0});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   // Separating velocity along the line of centres (the x axis); sphere order
   // may change (spatial sorting), so find them by id.
   auto rel_vn = [](const Simulation& s) {
@@ -139,11 +140,12 @@ TEST_P(LinearRestitution, SphereWall) {
   const double kn = k * kR * kNormk;  // rigid partner: the sphere's own k r NORMK
   const double mass = test::sphere_mass(kR, kRho);
   const double t_c = contact_duration(kn, mass, z);
-  m.time.dtinit = t_c / kStepsPerContact;
+  TimeControl time;
+  time.dtinit = t_c / kStepsPerContact;
 
   Particles p;
   test::add_sphere(p, m, 1, kR, {0.0, 0.0, kR * 1.001}, {0.0, 0.0, -kV});
-  Simulation sim(m, p);
+  Simulation sim(m, p, {}, time);
   auto rel_vn = [](const Simulation& s) { return s.particles().v[0].z; };
   const Outcome o = run_impact(sim, rel_vn);
   const double e = expected_restitution(z);

@@ -32,6 +32,8 @@ constexpr double kNu = 0.3;
 
 struct Floor {
   Model model;
+  Loading loading;       // gravity
+  TimeControl time;      // DTINIT
   double overlap = 0.0;  // static
   double period = 0.0;   // of the normal vibration
 };
@@ -52,7 +54,7 @@ Floor floor_model(NormalLaw law) {
   BodyLoad g;
   g.axis = 2;
   g.scale = kG;
-  m.body_loads.push_back(g);
+  f.loading.body_loads.push_back(g);
   PlanarWall wall;
   wall.point = {0.0, 0.0, 0.0};
   wall.normal = {0.0, 0.0, 1.0};
@@ -68,7 +70,7 @@ Floor floor_model(NormalLaw law) {
     f.overlap = std::pow(mass * kG / (4.0 / 3.0 * y * std::sqrt(kR)), 2.0 / 3.0);
     f.period = std::numbers::pi * std::sqrt(mass / (2.0 * y * std::sqrt(kR * f.overlap)));
   }
-  m.time.dtinit = f.period / 50.0;
+  f.time.dtinit = f.period / 50.0;
   return f;
 }
 
@@ -86,7 +88,7 @@ TEST_P(RollingFriction, DeceleratesAtFiveSeventhsMuRG) {
     Particles p;
     // Rolling without slip from the start: w_y = v / (r - d).
     test::add_sphere(p, f.model, 1, kR, {0.0, 0.0, z0}, {v0, 0.0, 0.0}, {0.0, v0 / z0, 0.0});
-    Simulation sim(f.model, p);
+    Simulation sim(f.model, p, f.loading, f.time);
     const double expected = -5.0 / 7.0 * mu_r * kG;
     const double t_stop = v0 / -expected;
     std::vector<double> ts, vs;

@@ -59,11 +59,13 @@ TEST_P(TwistingFriction, SpinDeceleratesAtFrictAmgOverI) {
       overlap = std::pow(mass * kG / (4.0 / 3.0 * y * std::sqrt(kR)), 2.0 / 3.0);
       period = std::numbers::pi * std::sqrt(mass / (2.0 * y * std::sqrt(kR * overlap)));
     }
-    m.time.dtinit = period / 50.0;
+    TimeControl time;
+    time.dtinit = period / 50.0;
     BodyLoad g;
     g.axis = 2;
     g.scale = kG;
-    m.body_loads.push_back(g);
+    Loading loading;
+    loading.body_loads.push_back(g);
     PlanarWall wall;
     wall.point = {0.0, 0.0, 0.0};
     wall.normal = {0.0, 0.0, 1.0};
@@ -73,7 +75,7 @@ TEST_P(TwistingFriction, SpinDeceleratesAtFrictAmgOverI) {
     const double w0 = 10.0;  // rad/s about +z
     Particles p;
     test::add_sphere(p, m, 1, kR, {0.0, 0.0, kR - overlap}, {}, {0.0, 0.0, w0});
-    Simulation sim(m, p);
+    Simulation sim(m, p, loading, time);
     const double a = std::sqrt(kR * overlap);
     const double inertia = 0.4 * mass * kR * kR;
     const double expected = -frict * a * mass * kG / inertia;

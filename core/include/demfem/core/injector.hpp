@@ -38,7 +38,8 @@ class Injector {
   // Throws demfem::Error (InvalidInput) naming the injection (1-based) when
   // its values cannot work: a rectangle narrower than a sphere, RMIN > RMAX,
   // spheres that would never leave the plane.
-  Injector(const Model& model, size_t index);
+  // `loading`: the run's body loads (the gravity of TBEG paces the events).
+  Injector(const Model& model, size_t index, const Loading& loading);
 
   // Places the spheres owed at time t, appended to p with the injection
   // velocity (the caller turns it into its leapfrog value) and ids from

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "demfem/base/curve.hpp"
+#include "demfem/base/loading.hpp"
 #include "demfem/base/rules.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/core/contact_model.hpp"
@@ -63,13 +63,6 @@ struct PlanarWall {
   Vec3 normal;                 // unit
   double fric = 0.0;           // Coulomb coefficient; >= 1: no sliding (LS-DYNA's FRIC = 1)
   std::vector<int64_t> nodes;  // sorted node ids it acts on; empty: every sphere
-};
-
-// *LOAD_BODY_X/Y/Z: acceleration -SF * curve(t) along the axis (LS-DYNA's sign).
-struct BodyLoad {
-  int axis = 2;
-  int curve = -1;  // index into Model::curves; -1: constant 1
-  double scale = 1.0;
 };
 
 // *DEMFEM_DOMAIN: the simulation box. Spheres that leave a non-periodic side
@@ -162,22 +155,11 @@ struct BondDefinition {
   double pack = 0.0;
 };
 
-struct TimeControl {
-  double end_time = 0.0;  // ENDTIM
-  double dtinit = 0.0;    // >0: fixed step
-  double tssfac = 0.9;    // scale on the automatic step
-};
-
-struct OutputControl {
-  double glstat_dt = 0.0;  // 0: at start and end only
-  double d3plot_dt = 0.0;  // 0: at start and end only
-};
-
+// The DEM's part of a run (its time control, load curves and body loads
+// come from the Loading and TimeControl the run gives the Simulation).
 struct Model {
   std::vector<Material> materials;
   std::vector<Part> parts;
-  std::vector<Curve> curves;
-  std::vector<BodyLoad> body_loads;
   std::vector<PlanarWall> walls;
   DeControl de;
   Domain domain;
@@ -188,8 +170,6 @@ struct Model {
   // Ids of injected spheres start here (0: after the largest sphere id), so a
   // deck can keep them above every *NODE id.
   int64_t first_injected_id = 0;
-  TimeControl time;
-  OutputControl output;
   // Verlet skin as a fraction of the smallest sphere diameter (0.1 as LAMMPS'
   // granular examples); the list is rebuilt when a sphere has moved half of it.
   double skin_fraction = 0.2;
@@ -197,7 +177,6 @@ struct Model {
   // this many steps.
   int sort_interval = 1000;
 
-  Vec3 body_acceleration(double t) const;
   // The coefficients of the contacts between parts a and b: the global
   // ones, with those of their *DEMFEM_DE_PAIR.
   PairCoefficients pair_coefficients(int32_t a, int32_t b) const;

@@ -34,8 +34,10 @@ class Simulation {
  public:
   // Validates the model and the spheres (throws demfem::Error naming the
   // offending node or wall), builds the contact lists, computes the first
-  // forces and the time step.
-  Simulation(Model model, Particles particles);
+  // forces and the time step. `loading` (curves, body loads) and `time`
+  // (DTINIT, TSSFAC, ENDTIM) are the run's, which a World shares with its
+  // FE structures.
+  Simulation(Model model, Particles particles, Loading loading = {}, TimeControl time = {});
 
   // Advances one step. With `energy`, this step's force pass also sums the
   // elastic energy of the contacts. Never throws; a blow-up returns
@@ -43,6 +45,8 @@ class Simulation {
   Status step(bool energy = false);
 
   const Model& model() const { return model_; }
+  const Loading& loading() const { return loading_; }
+  const TimeControl& time_control() const { return time_control_; }
   // The raw state: x(t), and v, w at t - dt/2 once the run has started.
   const Particles& particles() const { return p_; }
   // For couplings, between two step() calls: add to the forces f and torques
@@ -119,6 +123,8 @@ class Simulation {
   Status fail(Status s, std::string msg);
 
   Model model_;
+  Loading loading_;
+  TimeControl time_control_;
   Particles p_;
   ContactParameters cp_;
   NeighbourList nl_;

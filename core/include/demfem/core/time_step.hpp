@@ -17,11 +17,14 @@ namespace demfem {
 
 inline constexpr double kStepsPerContact = 20.0;
 
-// Duration of the shortest binary contact (before the 1/20 and TSSFAC).
-double shortest_contact_time(const Model& model, const ContactParameters& cp, const Particles& p);
+// Duration of the shortest binary contact (before the 1/20 and TSSFAC);
+// `gravity`: the body acceleration at the start (the Hertz impact speed).
+double shortest_contact_time(const Model& model, const ContactParameters& cp, const Particles& p,
+                             const Vec3& gravity = {});
 
 // DTINIT if > 0, else TSSFAC * shortest_contact_time / 20.
-double stable_time_step(const Model& model, const ContactParameters& cp, const Particles& p);
+double stable_time_step(const Model& model, const ContactParameters& cp, const Particles& p,
+                        const TimeControl& time = {}, const Vec3& gravity = {});
 
 // Hertz contact duration of a binary impact at relative speed v.
 double hertz_contact_time(double m_eff, double r_eff, double y_eff, double v);

@@ -4,6 +4,8 @@
 // them (membrane.hpp, shell_bt.hpp).
 #include <cstdint>
 
+#include "demfem/base/rules.hpp"
+
 namespace demfem::fem {
 
 enum class MaterialKind : int {
@@ -36,6 +38,20 @@ struct Material {
   int con2 = 0;
 
   double shear_modulus() const { return youngs / (2.0 * (1.0 + poisson)); }
+  // Young's modulus and Poisson's ratio of an isotropic solid of bulk
+  // modulus K and shear modulus G: E = 9 K G / (3 K + G),
+  // nu = (3 K - 2 G) / (6 K + 2 G) (a viscoelastic material's short-time E, nu).
+  struct Moduli {
+    double youngs, poisson;
+  };
+  static Moduli from_bulk_shear(double bulk, double shear) {
+    return {9.0 * bulk * shear / (3.0 * bulk + shear),
+            (3.0 * bulk - 2.0 * shear) / (6.0 * bulk + 2.0 * shear)};
+  }
+  // The rules of its kind: RO positive (not for Null); elastic, rigid and
+  // null: E positive, PR in (-1, 0.5); viscoelastic: BULK and G0 positive,
+  // GI in [0, G0], BETA not negative.
+  FieldCheck check() const;
   // Plane-stress dilatational wave speed sqrt(E / (rho (1 - nu^2))): the
   // speed of the shell and membrane time step.
   double plate_wave_speed() const;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "demfem/base/curve.hpp"
+#include "demfem/base/loading.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/element_block.hpp"
 #include "demfem/fem/material.hpp"
@@ -49,7 +49,7 @@ struct NodeConstraint {
 struct PointLoad {
   int32_t node = -1;
   int dof = 3;
-  int curve = -1;  // index into Model::curves; -1: constant 1
+  int curve = -1;  // index into the run's Loading::curves; -1: constant 1
   double scale = 1.0;
 };
 
@@ -75,14 +75,6 @@ struct PrescribedMotion {
   double scale = 1.0;
   double birth = 0.0;
   double death = 1e28;
-};
-
-// *LOAD_BODY_X/Y/Z on the FE parts: acceleration -SF * curve(t) along the
-// axis (LS-DYNA's sign: a load with SF = 9.81 along z is gravity toward -z).
-struct BodyAcceleration {
-  int axis = 2;
-  int curve = -1;
-  double scale = 1.0;
 };
 
 // *DAMPING_GLOBAL: mass-proportional damping f = -D m v with D = VALDMP
@@ -116,15 +108,12 @@ struct Model {
   std::vector<Material> materials;
   std::vector<Part> parts;
   std::vector<ElementBlock> blocks;  // one per part that has elements, in part order
-  std::vector<Curve> curves;
   std::vector<NodeConstraint> constraints;
   std::vector<PointLoad> point_loads;
   std::vector<SegmentPressure> pressures;
   std::vector<PrescribedMotion> motions;
-  std::vector<BodyAcceleration> body_loads;
   std::vector<RigidShape> shapes;
   GlobalDamping damping;
-  double tssfac = 0.9;  // safety factor on the stable step
 
   // Building by calls (tests, the C API later).
   int32_t add_node(int64_t id, const Vec3& x, const Vec3& v = {});
@@ -134,11 +123,10 @@ struct Model {
   void add_shell(int64_t id, int32_t part, std::array<int32_t, 4> nodes, double thickness);
   int32_t node_index(int64_t id) const;  // -1 if absent
   int32_t part_index(int64_t id) const;  // -1 if absent
-  // Checks references and values; throws demfem::Error (InvalidInput)
-  // naming the node, element or part. Structure's constructor calls it.
-  void validate() const;
-
-  Vec3 body_acceleration(double t) const;
+  // Checks references (curves: of `loading`) and values; throws
+  // demfem::Error (InvalidInput) naming the node, element or part.
+  // Structure's constructor calls it.
+  void validate(const Loading& loading) const;
   size_t nodes() const { return node_id.size(); }
 };
 

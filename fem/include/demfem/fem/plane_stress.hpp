@@ -7,6 +7,8 @@
 // once per integration point.
 #include <cmath>
 
+#include "demfem/fem/material.hpp"
+
 namespace demfem::fem {
 
 // *MAT_ELASTIC as St. Venant-Kirchhoff: the 3-D law S = lambda tr(E) I + 2 mu E
@@ -74,7 +76,7 @@ struct ViscoelasticPlaneStress {
 
   // The short-time (instantaneous) Young's modulus 9 K G0 / (3 K + G0) and
   // Poisson's ratio (3 K - 2 G0) / (2 (3 K + G0)): the stiffest response.
-  double short_time_youngs() const { return 9.0 * bulk * g0 / (3.0 * bulk + g0); }
+  double short_time_youngs() const { return Material::from_bulk_shear(bulk, g0).youngs; }
   double short_time_poisson() const { return (3.0 * bulk - 2.0 * g0) / (2.0 * (3.0 * bulk + g0)); }
 
   // Advances the point to the in-plane strain e at the end of the step: S

@@ -45,7 +45,9 @@ class Structure {
   // Validates the model, builds the element blocks and rigid bodies, lumps
   // the masses, computes the first forces and the stable step. Throws
   // demfem::Error naming the element, node or part.
-  explicit Structure(Model model);
+  // `loading` (curves, body loads) and `tssfac` are the run's, which a
+  // World shares with the DEM.
+  explicit Structure(Model model, Loading loading = {}, double tssfac = 0.9);
 
   // TSSFAC times the smallest element step (infinite with no deformable element).
   double stable_time_step() const;
@@ -59,6 +61,7 @@ class Structure {
 
   double time() const { return time_; }
   int64_t steps() const { return steps_; }
+  const Loading& loading() const { return loading_; }
   const Model& model() const { return model_; }
   size_t nodes() const { return x_.size(); }
   // Positions at t; velocities at t - dt/2 once started (synchronous ones
@@ -124,6 +127,8 @@ class Structure {
   Vec3 synchronous_angular_velocity(size_t node) const;
 
   Model model_;
+  Loading loading_;
+  double tssfac_ = 0.9;
   std::vector<MembraneBlock> membranes_;
   std::vector<ShellBlock> shells_;
   std::vector<RigidBody> bodies_;

@@ -3,12 +3,14 @@
 // states.xdmf beside it (particle states for ParaView), summary.json.
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/coupling.hpp"
 #include "demfem/fem/structure.hpp"
+#include "demfem/world/world.hpp"
 
 namespace demfem::io {
 
@@ -91,6 +93,27 @@ class StatesWriter {
   std::vector<double> times_;
   std::vector<size_t> sizes_;
   std::vector<size_t> fe_nodes_, fe_elements_, bonds_;
+};
+
+// The result files of a run in one directory: glstat.csv, states.h5 +
+// states.xdmf, and with rigid parts rbforc.csv, with couplings rcforc.csv.
+// Written from a World; they hold no state of the run, only open files.
+class OutputFiles {
+ public:
+  // Creates the directory and opens the files (throws Error(IoError)).
+  OutputFiles(const world::World& world, const std::string& dir);
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+  // A glstat row (and rbforc, rcforc rows) and/or a state, of the world now.
+  void write(const world::World& world, const world::OutputsDue& what);
+  void close();  // writes the XDMF index; also called by the destructor
+
+ private:
+  std::unique_ptr<GlstatWriter> glstat_;
+  std::unique_ptr<StatesWriter> states_;
+  std::unique_ptr<RbforcWriter> rbforc_;
+  std::unique_ptr<RcforcWriter> rcforc_;
 };
 
 struct Summary {

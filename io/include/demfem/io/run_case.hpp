@@ -6,6 +6,7 @@
 
 #include "demfem/io/deck.hpp"
 #include "demfem/io/output.hpp"
+#include "demfem/world/world.hpp"
 
 namespace demfem::io {
 
@@ -18,12 +19,11 @@ struct RunOptions {
 // Never throws: errors end the run with summary.status "error" and the
 // message (file, line, keyword for deck errors; node and step for a blow-up),
 // after writing the last good output.
-Summary run_case(Deck deck, const RunOptions& options);
+Summary run_case(world::WorldModel model, const RunOptions& options);
 
-class World;
 // The same for a world already built (and maybe stepped): from its time to
-// the deck's end time, with the output of the schedule from its time on.
-Summary run_world(World& world, const RunOptions& options);
+// its end time, with the output of its schedule from its time on.
+Summary run_world(world::World& world, const RunOptions& options);
 
 // The deck's name with `.out`: "runs/box.k" -> "runs/box.out".
 std::string default_output_dir(const std::string& deck_path);

@@ -1,13 +1,13 @@
 #pragma once
-// A whole run's engine: the DEM, the FE structures, the DE-to-surface
-// couplings and the surfaces a host code moves, stepped together with one
-// time step, with the result files of `demfem run` on demand. run_case and
-// the C API both drive one. One step:
+// The whole run: the DEM, the FE structures, the DE-to-surface couplings and
+// the surfaces a host code moves, stepped together with one time step, and
+// the schedule of the outputs. What a checkpoint saves and a domain
+// decomposition divides. `demfem run` (io) and the C API both drive one.
+// One step:
 //   DEM step -> FE step -> host surfaces placed at t + dt -> coupling forces
 //   (on both sides, for the next kick).
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,41 +16,22 @@
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/coupling.hpp"
 #include "demfem/fem/structure.hpp"
-#include "demfem/io/deck.hpp"
+#include "demfem/world/world_model.hpp"
 
-namespace demfem::io {
+namespace demfem::world {
 
-// A surface mesh whose motion a host code owns (the C API's host surface):
-// *MAT_NULL segments of their own FE part whose nodes the host places, in a
-// DE-to-surface coupling with the coupled spheres.
-struct HostSurfaceSpec {
-  int32_t sphere_part = -1;                      // index into Model::parts; -1: every sphere
-  std::vector<Vec3> x0;                          // [n] initial node positions
-  std::vector<std::array<int32_t, 4>> segments;  // [m] 0-based rows of x0; [2] == [3]: a triangle
-  double thickness = 0.0;
-  double youngs = 2.1e11, poisson = 0.3;  // for the Hertz law's E*
-  coupling::CouplingDefinition
-      coupling;  // friction, damping, belt, SFP, SFT, BSORT (parts and spheres filled in)
+// Which outputs are due now.
+struct OutputsDue {
+  bool glstat = false;  // glstat.csv, rbforc.csv, rcforc.csv
+  bool states = false;  // states.h5
+  bool any() const { return glstat || states; }
 };
-
-// A coupling defined by calls: the spheres of a part (-1: all), resolved to
-// node ids when the world is built.
-struct CouplingSpec {
-  int32_t sphere_part = -1;
-  coupling::CouplingDefinition coupling;
-};
-
-// The node ids of the spheres of a part (-1: all), ascending; the part
-// indices the same selection names (for spheres injected later).
-std::vector<int64_t> sphere_ids(const Particles& p, int32_t part);
-std::vector<int32_t> sphere_parts(size_t parts, int32_t part);
 
 class World {
  public:
-  // Builds everything (throws demfem::Error naming what is wrong) and
-  // computes the forces of t = 0 with the couplings.
-  World(Deck deck, std::vector<HostSurfaceSpec> hosts = {}, std::vector<CouplingSpec> couplings = {},
-        coupling::BroadPhaseKind broad_phase = coupling::BroadPhaseKind::FclTree);
+  // Builds everything from the model (throws demfem::Error naming what is
+  // wrong) and computes the forces of t = 0 with the couplings.
+  explicit World(WorldModel model, coupling::BroadPhaseKind broad_phase = coupling::BroadPhaseKind::FclTree);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -92,24 +73,31 @@ class World {
   // After the spheres' state was written between steps.
   Status particles_changed();
 
+  // The output schedule (*DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT): what
+  // is due at the current time (an interval of 0: never, the run writes the
+  // start and the end); outputs_written() moves both streams past now.
+  OutputsDue outputs_due() const;
+  void outputs_written(const OutputsDue& written);
+  // Whether the next step ends on a glstat output or at the end time (it
+  // then sums the contacts' elastic energy).
+  bool energy_due_next() const;
+  // Whether the end time is reached.
+  bool finished() const { return time() >= end_time() - 1e-9 * dt(); }
+
   Simulation& dem() { return *sim_; }
   const Simulation& dem() const { return *sim_; }
   const fem::Structure* fem() const { return fem_ ? &*fem_ : nullptr; }
   const std::vector<coupling::DeSurfaceCoupling>& couplings() const { return couplings_; }
+  const std::string& title() const { return title_; }
   double time() const { return sim_->time(); }
   double dt() const { return sim_->dt(); }
   double stable_dt() const { return stable_dt_; }
   int64_t steps() const { return sim_->steps(); }
-  double end_time() const { return end_time_; }
+  double end_time() const { return time_control_.end_time; }
+  const TimeControl& time_control() const { return time_control_; }
+  const OutputSchedule& output_schedule() const { return output_; }
   int64_t surface_contacts() const;
   const std::string& last_error() const { return error_; }
-
-  // The result files (glstat.csv, states.h5 + xdmf, rbforc.csv, rcforc.csv)
-  // in dir; write_output appends a glstat row and/or a state. Throw Error.
-  void open_output(const std::string& dir);
-  void write_output(bool glstat, bool state);
-  void close_output();
-  bool output_open() const { return output_ != nullptr; }
 
  private:
   struct Host {
@@ -121,22 +109,32 @@ class World {
     std::vector<Vec3> f_sum, m_sum;  // over the interval's steps
     int64_t f_count = 0;
   };
+  // An output stream's next time (0 at the start).
+  struct Clock {
+    double interval = 0.0;
+    double next = 0.0;
+    bool due(double t, double dt) const { return interval > 0.0 && t >= next - 1e-6 * dt; }
+    void advance(double t, double dt) {
+      while (interval > 0.0 && next <= t + 1e-6 * dt) next += interval;
+    }
+  };
   void place_hosts();
   void add_host_forces();
   void reset_host_forces();
   Status step_once(bool energy);
-  struct Output;
 
+  std::string title_;
+  TimeControl time_control_;
+  OutputSchedule output_;
   std::optional<Simulation> sim_;
   std::optional<fem::Structure> fem_;
   std::vector<coupling::DeSurfaceCoupling> couplings_;
   std::vector<Host> hosts_;
   double stable_dt_ = 0.0;
-  double end_time_ = 0.0;
+  Clock glstat_clock_, states_clock_;
   std::string error_;
-  std::unique_ptr<Output> output_;
   BeforeStep before_step_ = nullptr;
   void* before_step_user_ = nullptr;
 };
 
-}  // namespace demfem::io
+}  // namespace demfem::world

@@ -1,6 +1,6 @@
-// io::World: host surfaces (placement over an interval, sub-cycling, the
-// mean of their forces) and the equivalence of its step with run_case's.
-#include "demfem/io/world.hpp"
+// Checks world/src/world.cpp and host_surfaces.cpp: host surfaces
+// (placement over an interval, sub-cycling, the mean of their forces).
+#include "demfem/world/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,19 +8,19 @@
 
 #include "support/builders.hpp"
 
-namespace demfem::io {
+namespace demfem::world {
 namespace {
 
 constexpr double kR = 0.01, kRho = 2500.0, kG = 9.81;
 
 // One sphere above a 2 x 2 quad plate at z = 0 that a host owns.
 struct PlateWorld {
-  Deck deck;
+  WorldModel deck;
   HostSurfaceSpec plate;
   PlateWorld(double z_sphere, double damp) {
-    deck.model = test::one_material(kRho, 1e7, 0.25);
-    deck.model.body_loads.push_back({2, -1, kG});
-    test::add_sphere(deck.particles, deck.model, 1, kR, {0.0, 0.0, z_sphere});
+    deck.dem = test::one_material(kRho, 1e7, 0.25);
+    deck.loading.body_loads.push_back({2, -1, kG});
+    test::add_sphere(deck.spheres, deck.dem, 1, kR, {0.0, 0.0, z_sphere});
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) plate.x0.push_back({0.05 * (i - 1), 0.05 * (j - 1), 0.0});
     for (int j = 0; j < 2; ++j)
@@ -31,7 +31,9 @@ struct PlateWorld {
     plate.coupling.damp = damp;
   }
   std::unique_ptr<World> build() {
-    return std::make_unique<World>(deck, std::vector<HostSurfaceSpec>{plate});
+    WorldModel m = deck;
+    m.hosts = {plate};
+    return std::make_unique<World>(std::move(m));
   }
 };
 
@@ -114,4 +116,4 @@ TEST(World, ANonFiniteTargetIsRefusedAndChangesNothing) {
 }
 
 }  // namespace
-}  // namespace demfem::io
+}  // namespace demfem::world

@@ -1,0 +1,64 @@
+#pragma once
+// The model of a whole run: everything fixed while it runs, each held once
+// (MuJoCo's model/data split, for the DEM, the FE structures and the
+// couplings together). A deck (io) and the C API (capi) both build one,
+// translating only their own field names; a World runs it.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "demfem/base/loading.hpp"
+#include "demfem/core/model.hpp"
+#include "demfem/core/particles.hpp"
+#include "demfem/coupling/definition.hpp"
+#include "demfem/fem/model.hpp"
+
+namespace demfem::world {
+
+// A surface mesh whose motion a host code owns (the C API's host surface):
+// *MAT_NULL segments of their own FE part whose nodes the host places, in a
+// DE-to-surface coupling with the coupled spheres.
+struct HostSurfaceSpec {
+  int32_t sphere_part = -1;                      // index into Model::parts; -1: every sphere
+  std::vector<Vec3> x0;                          // [n] initial node positions
+  std::vector<std::array<int32_t, 4>> segments;  // [m] 0-based rows of x0; [2] == [3]: a triangle
+  double thickness = 0.0;
+  double youngs = 2.1e11, poisson = 0.3;  // for the Hertz law's E*
+  // Friction, damping, belt, SFP, SFT, BSORT; its parts and spheres are
+  // filled in when the world is built.
+  coupling::CouplingDefinition coupling;
+};
+
+// *DATABASE_GLSTAT and *DATABASE_BINARY_D3PLOT: the output intervals (0: at
+// the start and the end only).
+struct OutputSchedule {
+  double glstat_dt = 0.0;
+  double d3plot_dt = 0.0;
+  // DT not negative.
+  FieldCheck check() const {
+    return rule::first({rule::not_negative("DT", glstat_dt), rule::not_negative("DT", d3plot_dt)});
+  }
+};
+
+struct WorldModel {
+  std::string title;
+  Model dem;          // the DEM: materials, parts, contact laws, walls, domain, sources, bonds
+  Particles spheres;  // the spheres at t = 0
+  fem::Model fem;     // the FE structures (empty without FE parts)
+  // The DE-to-surface couplings (*DEFINE_DE_TO_SURFACE_COUPLING, or by calls),
+  // their spheres and FE parts resolved.
+  std::vector<coupling::CouplingDefinition> couplings;
+  std::vector<HostSurfaceSpec> hosts;
+  TimeControl time;                   // *CONTROL_TERMINATION, *CONTROL_TIMESTEP
+  OutputSchedule output;              // *DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT
+  Loading loading;                    // *DEFINE_CURVE, *LOAD_BODY_X/Y/Z: for the DEM and the FE parts
+  std::vector<std::string> warnings;  // e.g. the list of ignored keywords
+};
+
+// The node ids of the spheres of a part (-1: all), ascending; the part
+// indices the same selection names (for spheres injected later).
+std::vector<int64_t> sphere_ids(const Particles& p, int32_t part);
+std::vector<int32_t> sphere_parts(size_t parts, int32_t part);
+
+}  // namespace demfem::world

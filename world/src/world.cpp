@@ -1,0 +1,183 @@
+#include "demfem/world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+namespace demfem::world {
+
+std::vector<int32_t> sphere_parts(size_t parts, int32_t part) {
+  std::vector<int32_t> out;
+  for (size_t k = 0; k < parts; ++k)
+    if (part < 0 || static_cast<int32_t>(k) == part) out.push_back(static_cast<int32_t>(k));
+  return out;
+}
+
+std::vector<int64_t> sphere_ids(const Particles& p, int32_t part) {
+  std::vector<int64_t> ids;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (part < 0 || p.part[i] == part) ids.push_back(p.id[i]);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// In host_surfaces.cpp: the host surfaces become parts of the FE model.
+void add_host_parts(fem::Model& fm, const Particles& spheres, size_t sphere_part_count,
+                    std::vector<HostSurfaceSpec>& hosts, std::vector<uint32_t>& first_node);
+
+World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
+    : title_(std::move(m.title)), time_control_(m.time), output_(m.output) {
+  if (FieldCheck e = output_.check())
+    throw Error(Status::InvalidInput,
+                "*DATABASE_GLSTAT / *DATABASE_BINARY_D3PLOT: field " + e->field + " " + e->rule);
+  glstat_clock_.interval = output_.glstat_dt;
+  states_clock_.interval = output_.d3plot_dt;
+  const double dtinit = m.time.dtinit;
+  // Spheres to come (from a source) limit the step as those there do.
+  const bool spheres = m.spheres.size() > 0 || !m.dem.injections.empty();
+  std::vector<HostSurfaceSpec> hosts = std::move(m.hosts);
+  std::vector<uint32_t> first_node;
+  add_host_parts(m.fem, m.spheres, m.dem.parts.size(), hosts, first_node);
+  const size_t model_couplings = m.couplings.size();
+  for (HostSurfaceSpec& h : hosts) m.couplings.push_back(std::move(h.coupling));
+
+  // The DEM and the FE structures get the run's one time control and loading.
+  sim_.emplace(std::move(m.dem), std::move(m.spheres), m.loading, m.time);
+  if (m.fem.nodes() > 0) {
+    fem_.emplace(std::move(m.fem), std::move(m.loading), m.time.tssfac);
+    // One step for both: DTINIT when fixed, else the smaller stable one.
+    double dt = dtinit > 0.0 ? dtinit : fem_->stable_time_step();
+    if (dtinit <= 0.0 && spheres) dt = std::min(dt, sim_->dt());
+    if ((!(dt > 0.0) || !std::isfinite(dt)) && dtinit <= 0.0 && !spheres)
+      throw Error(
+          Status::InvalidInput,
+          "nothing limits the time step (only rigid FE parts or host surfaces, no spheres): set DTINIT "
+          "in *CONTROL_TIMESTEP");
+    sim_->set_time_step(dt);
+    fem_->set_time_step(dt);
+    for (coupling::CouplingDefinition& def : m.couplings)
+      couplings_.emplace_back(std::move(def), *sim_, *fem_, broad_phase);
+    // The contacts with light surface nodes may need a smaller step still.
+    if (dtinit <= 0.0) {
+      for (const coupling::DeSurfaceCoupling& c : couplings_) dt = std::min(dt, c.stable_time_step(*sim_));
+      sim_->set_time_step(dt);
+      fem_->set_time_step(dt);
+    }
+  } else if (!m.couplings.empty()) {
+    throw Error(Status::InvalidInput, "*DEFINE_DE_TO_SURFACE_COUPLING: the model has no FE surface");
+  }
+  stable_dt_ = sim_->dt();
+  for (size_t s = 0; s < hosts.size(); ++s) {
+    Host h;
+    h.first = first_node[s];
+    h.nodes = static_cast<uint32_t>(hosts[s].x0.size());
+    h.coupling = model_couplings + s;
+    h.x0 = h.x1 = hosts[s].x0;
+    h.v0.assign(h.nodes, Vec3{});
+    h.v1 = h.v0;
+    h.f_sum.assign(h.nodes, Vec3{});
+    h.m_sum.assign(h.nodes, Vec3{});
+    hosts_.push_back(std::move(h));
+  }
+  // The coupling forces of t = 0, so that the first kick feels them.
+  for (coupling::DeSurfaceCoupling& c : couplings_)
+    if (c.add_forces(*sim_, *fem_) != Status::Ok) throw Error(Status::InvalidInput, c.last_error());
+  add_host_forces();
+}
+
+World::~World() = default;
+
+OutputsDue World::outputs_due() const {
+  return {glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt())};
+}
+
+void World::outputs_written(const OutputsDue& written) {
+  if (!written.any()) return;
+  glstat_clock_.advance(time(), dt());
+  states_clock_.advance(time(), dt());
+}
+
+bool World::energy_due_next() const {
+  const double t_next = time() + dt();
+  return glstat_clock_.due(t_next, dt()) || t_next >= end_time() - 1e-9 * dt();
+}
+
+Status World::fail(Status s, const std::string& msg) {
+  error_ = msg;
+  return s;
+}
+
+Status World::step(bool energy) {
+  if (before_step_) {  // the hook reads the forces of the last step first
+    const Status s = before_step_(before_step_user_, *this, dt());
+    if (s != Status::Ok) return s;
+  }
+  // A plain step's host forces are its own (an advance averages its sub-steps).
+  reset_host_forces();
+  return step_once(energy);
+}
+
+Status World::step_once(bool energy) {
+  const Status sd = sim_->step(energy);
+  if (sd != Status::Ok) return fail(sd, sim_->last_error());
+  if (fem_) {
+    const Status s = fem_->step();
+    if (s != Status::Ok) return fail(s, fem_->last_error());
+    place_hosts();
+  }
+  for (coupling::DeSurfaceCoupling& c : couplings_) {
+    const Status s = c.add_forces(*sim_, *fem_);
+    if (s != Status::Ok) return fail(s, c.last_error());
+  }
+  add_host_forces();
+  return Status::Ok;
+}
+
+Status World::advance(double h, int64_t& substeps) {
+  substeps = 0;
+  if (!(h > 0.0) || !std::isfinite(h)) return fail(Status::InvalidArgument, "the host step must be positive");
+  // Equal sub-steps no longer than the stable one (the 1e-12 keeps a host
+  // step that is a whole multiple from taking one more).
+  const double n = std::max(1.0, std::ceil(h / stable_dt_ * (1.0 - 1e-12)));
+  if (n > 1e12) return fail(Status::InvalidArgument, "the host step is over 1e12 stable steps");
+  const int64_t count = static_cast<int64_t>(n);
+  const double dt = h / n;
+  sim_->set_time_step(dt);
+  if (fem_) fem_->set_time_step(dt);
+  begin_host_interval(h);
+  Status s = Status::Ok;
+  for (int64_t k = 0; k < count && s == Status::Ok; ++k) {
+    s = step_once(false);
+    if (s == Status::Ok) ++substeps;
+  }
+  // Plain steps go on with the stable step.
+  sim_->set_time_step(stable_dt_);
+  if (fem_) fem_->set_time_step(stable_dt_);
+  return s;
+}
+
+Status World::particles_changed() {
+  const Status s = sim_->refresh();
+  if (s != Status::Ok) return fail(s, sim_->last_error());
+  if (fem_) {
+    // The FE forces of t stay; the coupling's are recomputed with the new spheres.
+    const Status sf = fem_->compute_forces();
+    if (sf != Status::Ok) return fail(sf, fem_->last_error());
+  }
+  for (coupling::DeSurfaceCoupling& c : couplings_) {
+    const Status sc = c.add_forces(*sim_, *fem_);
+    if (sc != Status::Ok) return fail(sc, c.last_error());
+  }
+  reset_host_forces();
+  add_host_forces();
+  return Status::Ok;
+}
+
+int64_t World::surface_contacts() const {
+  int64_t n = 0;
+  for (const coupling::DeSurfaceCoupling& c : couplings_) n += c.contacts();
+  return n;
+}
+
+}  // namespace demfem::world
