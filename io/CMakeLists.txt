@@ -1,6 +1,9 @@
 add_library(demfem_io
   src/keyword_reader.cpp
+  src/keyword_family.cpp
   src/deck.cpp
+  src/run_keywords.cpp
+  src/de_keywords.cpp
   src/fem_keywords.cpp
   src/fem_build.cpp
   src/coupling_keywords.cpp

@@ -42,8 +42,8 @@ void fail_field(const FieldCheck& e) {
   if (!e) return;
   // The keyword fields whose C name is not their lower-case spelling.
   static const std::map<std::string, std::string> renamed = {
-      {"RO", "density"}, {"E", "youngs"},      {"PR", "poisson"},     {"VOL", "capvol"},
-      {"ANG", "capang"}, {"CAP", "capillary"}, {"ENDTIM", "end_time"}};
+      {"RO", "density"}, {"E", "youngs"},      {"PR", "poisson"},      {"VOL", "capvol"},
+      {"ANG", "capang"}, {"CAP", "capillary"}, {"ENDTIM", "end_time"}, {"DT", "death"}};
   const auto it = renamed.find(e->field);
   fail(DEMFEM_STATUS_INVALID_ARGUMENT,
        "def->" + (it != renamed.end() ? it->second : c_field_name(e->field)) + " " + e->rule);
@@ -51,18 +51,13 @@ void fail_field(const FieldCheck& e) {
 
 void fill_coupling(const Handle* w, coupling::CouplingDefinition& c, double frics, double fricd, double damp,
                    double sfp, double sft, int32_t bsort, const demfem_id belt[3]) {
-  need_nonnegative(frics, "def->frics");
-  need_nonnegative(fricd, "def->fricd");
-  need_fraction(damp, "def->damp");
-  need_positive(sfp, "def->sfp");
-  need_nonnegative(sft, "def->sft");
-  if (bsort < 1) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->bsort must be at least 1");
   c.frics = frics;
   c.fricd = fricd;
   c.damp = damp;
   c.sfp = sfp;
   c.sft = sft;
   c.bsort = bsort;
+  fail_field(c.check());
   c.lcvx = curve_index(w, belt[0], "def->belt_velocity[0]");
   c.lcvy = curve_index(w, belt[1], "def->belt_velocity[1]");
   c.lcvz = curve_index(w, belt[2], "def->belt_velocity[2]");

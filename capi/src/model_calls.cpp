@@ -29,6 +29,9 @@ demfem_contact_def contact_default() {
           d.capang};
 }
 
+const demfem_contact_pair_def kPairDefault{
+    sizeof(demfem_contact_pair_def), 0, 0, 0, 0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0};
+
 const demfem_domain_def kDomainDefault{sizeof(demfem_domain_def), {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0};
 
 demfem_control_def control_default() {
@@ -181,6 +184,43 @@ demfem_status demfem_contact_set(demfem_world* c_world, const demfem_contact_def
     c.capang = d.capang;
     fail_field(c.check());
     world->model.dem.de = c;
+  });
+}
+
+demfem_status demfem_contact_pair_def_init(demfem_contact_pair_def* def, int64_t size) {
+  return init_def(def, size, kPairDefault, "demfem_contact_pair_def_init");
+}
+
+demfem_status demfem_contact_pair_add(demfem_world* c_world, const demfem_contact_pair_def* def) {
+  auto* world = handle(c_world);
+  return guard(world, "demfem_contact_pair_add", [&] {
+    need_building(world);
+    const demfem_contact_pair_def d = read_def(def, kPairDefault, "def");
+    constexpr int32_t kAll = DEMFEM_PAIR_FRIC | DEMFEM_PAIR_FRICR | DEMFEM_PAIR_FRICT | DEMFEM_PAIR_COR |
+                             DEMFEM_PAIR_NDAMP | DEMFEM_PAIR_TDAMP;
+    if ((d.given & ~kAll) != 0)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->given holds bits that are no DEMFEM_PAIR_*");
+    Model& m = world->model.dem;
+    DePair p;
+    p.part_i = static_cast<int32_t>(index_of(world, d.part_i, Kind::Part, m.parts.size(), "def->part_i"));
+    p.part_j = static_cast<int32_t>(index_of(world, d.part_j, Kind::Part, m.parts.size(), "def->part_j"));
+    auto take = [&](int32_t bit, double v) {
+      return (d.given & bit) ? std::optional<double>(v) : std::nullopt;
+    };
+    p.fric = take(DEMFEM_PAIR_FRIC, d.fric);
+    p.fricr = take(DEMFEM_PAIR_FRICR, d.fricr);
+    p.frict = take(DEMFEM_PAIR_FRICT, d.frict);
+    p.cor = take(DEMFEM_PAIR_COR, d.cor);
+    p.ndamp = take(DEMFEM_PAIR_NDAMP, d.ndamp);
+    p.tdamp = take(DEMFEM_PAIR_TDAMP, d.tdamp);
+    fail_field(p.check());
+    // The model's own rules (a pair named twice).
+    m.pairs.push_back(p);
+    std::string what;
+    if (m.check_pairs(what) >= 0) {
+      m.pairs.pop_back();
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, what);
+    }
   });
 }
 

@@ -65,9 +65,9 @@ demfem_status demfem_coupling_add(demfem_world* c_world, const demfem_coupling_d
         index_of(world, d.surface, Kind::FePart, world->model.fem.parts.size(), "def->surface"))};
     fill_coupling(world, spec.coupling, d.frics, d.fricd, d.damp, d.sfp, d.sft, d.bsort, d.belt_velocity);
     need_finite(d.birth, "def->birth");
-    if (!(d.death >= d.birth)) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->death must not precede def->birth");
     spec.coupling.birth = d.birth;
     spec.coupling.death = d.death;
+    fail_field(spec.coupling.check());
     world->couplings.push_back(std::move(spec));
     *coupling = make_id(world, Kind::Coupling, world->couplings.size() - 1);
   });

@@ -14,13 +14,8 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   const fem::Model& fm = fem.model();
   const Model& dm = dem.model();
   const std::string what = "*DEFINE_DE_TO_SURFACE_COUPLING " + std::to_string(def_.surfid);
-  if (!(def_.frics >= 0.0) || !(def_.fricd >= 0.0))
-    throw Error(Status::InvalidInput, what + ": FRICS and FRICD must not be negative");
-  if (!(def_.damp >= 0.0 && def_.damp <= 1.0))
-    throw Error(Status::InvalidInput, what + ": DAMP must lie in [0, 1]");
-  if (!(def_.sfp > 0.0) || !(def_.sft >= 0.0))
-    throw Error(Status::InvalidInput, what + ": SFP must be positive and SFT not negative");
   if (def_.bsort <= 0) def_.bsort = 100;
+  if (FieldCheck e = def_.check()) throw Error(Status::InvalidInput, what + ": " + e->field + " " + e->rule);
   std::sort(def_.spheres.begin(), def_.spheres.end());
   std::sort(def_.sphere_parts.begin(), def_.sphere_parts.end());
   for (int c : {def_.lcvx, def_.lcvy, def_.lcvz})

@@ -12,8 +12,6 @@
 namespace demfem::io {
 namespace {
 
-using Layout = std::vector<Field>;
-
 const Layout kCard1 = {{"SID", 10},   {"STYPE", 10},  {"BDFORM", 10},  {"IDIST", 10},
                        {"MAXCN", 10}, {"BINARY", 10}, {"PARALLEL", 10}};
 const Layout kCard2 = {{"PBN", 10}, {"PBS", 10},   {"PBN_S", 10},  {"PBS_S", 10},
@@ -24,27 +22,17 @@ const Layout kHCard1 = {{"SID", 10},  {"STYPE", 10}, {"IDIM", 10},    {"PRECRK",
 const Layout kHCard2 = {{"PBK_SF", 10}, {"PBS_SF", 10}, {"FRGK", 10},
                         {"FRGS", 10},   {"BONDR", 10},  {"ALPHA", 10}};
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-std::string str(int64_t v) { return std::to_string(v); }
-
 }  // namespace
 
-bool BondKeywords::reads(const std::string& k) {
-  return k == "DEFINE_DE_BOND" || k == "DEFINE_DE_BOND_TITLE" || k == "DEFINE_DE_HBOND" ||
-         k == "DEFINE_DE_HBOND_TITLE";
-}
-
-void BondKeywords::fail(const Where& w, const std::string& msg) const {
-  throw Error(Status::InvalidInput, w.prefix() + msg);
-}
-
-void BondKeywords::block(const KeywordBlock& b) {
-  const size_t first = ends_with(b.name, "_TITLE") ? 1 : 0;
-  if (b.name.rfind("DEFINE_DE_HBOND", 0) == 0) return hbond(b, first);
-  bond(b, first);
+bool BondKeywords::read(const KeywordBlock& b) {
+  using B = BondKeywords;
+  static const std::vector<KeywordEntry<B>> table = {
+      {"DEFINE_DE_BOND", [](B& k, const KeywordBlock& kb) { k.bond(kb, 0); }},
+      {"DEFINE_DE_BOND_TITLE", [](B& k, const KeywordBlock& kb) { k.bond(kb, 1); }},
+      {"DEFINE_DE_HBOND", [](B& k, const KeywordBlock& kb) { k.hbond(kb, 0); }},
+      {"DEFINE_DE_HBOND_TITLE", [](B& k, const KeywordBlock& kb) { k.hbond(kb, 1); }},
+  };
+  return dispatch(*this, table, b);
 }
 
 // SID, STYPE and PARALLEL: fields 1, 2 and 7 of card 1 on both keywords.

@@ -11,6 +11,7 @@
 #include "demfem/core/model.hpp"
 #include "demfem/fem/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
+#include "keyword_family.hpp"
 
 namespace demfem::io {
 
@@ -21,12 +22,10 @@ struct BondSets {
   const std::map<int64_t, std::vector<int64_t>>& shells;  // *SET_SHELL_LIST (PRECRK)
 };
 
-class BondKeywords {
+class BondKeywords : public KeywordFamily {
  public:
-  explicit BondKeywords(std::string file) : file_(std::move(file)) {}
-
-  static bool reads(const std::string& keyword);
-  void block(const KeywordBlock& b);
+  explicit BondKeywords(std::string file) : KeywordFamily(std::move(file)) {}
+  bool read(const KeywordBlock& b) override;
 
   // Fills model.bonds (the sphere parts must be resolved; `fem`, the built FE
   // model, holds the shells a PRECRK set names). Throws demfem::Error
@@ -41,7 +40,6 @@ class BondKeywords {
     int64_t precrk = 0;  // *DEFINE_DE_HBOND: a shell set, 0: none
     Where where;         // card 1
   };
-  [[noreturn]] void fail(const Where& w, const std::string& msg) const;
   // Refuses fewer than `least` or more than `most` cards after `first`.
   void cards(const KeywordBlock& b, size_t first, size_t least, size_t most,
              const std::string& expects) const;
@@ -51,7 +49,6 @@ class BondKeywords {
   void precrack(const Entry& e, const std::map<int64_t, std::vector<int64_t>>& shell_sets,
                 const fem::Model& fem, BondDefinition& d) const;
 
-  std::string file_;
   std::vector<Entry> entries_;
 };
 

@@ -9,28 +9,24 @@
 namespace demfem::io {
 namespace {
 
-using Layout = std::vector<Field>;
-
 // The older names of card 1 (SLAVE, MASTER, STYPE, MTYPE) are the same fields.
 const Layout kCard1 = {{"DESID", 10}, {"SURFID", 10}, {"DESTYP", 10}, {"SURFTYP", 10}};
 const Layout kCard2 = {{"FRICS", 10}, {"FRICD", 10}, {"DAMP", 10}, {"BSORT", 10},
                        {"LCVX", 10},  {"LCVY", 10},  {"LCVZ", 10}, {"WEARC", 10}};
 const Layout kCard4 = {{"SFP", 10}, {"SFT", 10}, {"CID_RCF", 10}, {"BT", 10}, {"DT", 10}};
 
-std::string str(int64_t v) { return std::to_string(v); }
-
 }  // namespace
 
-bool CouplingKeywords::reads(const std::string& k) {
-  return k == "DEFINE_DE_TO_SURFACE_COUPLING" || k == "DEFINE_DE_TO_SURFACE_COUPLING_TITLE";
+bool CouplingKeywords::read(const KeywordBlock& b) {
+  using C = CouplingKeywords;
+  static const std::vector<KeywordEntry<C>> table = {
+      {"DEFINE_DE_TO_SURFACE_COUPLING", [](C& k, const KeywordBlock& kb) { k.coupling(kb, 0); }},
+      {"DEFINE_DE_TO_SURFACE_COUPLING_TITLE", [](C& k, const KeywordBlock& kb) { k.coupling(kb, 1); }},
+  };
+  return dispatch(*this, table, b);
 }
 
-void CouplingKeywords::fail(const Where& w, const std::string& msg) const {
-  throw Error(Status::InvalidInput, w.prefix() + msg);
-}
-
-void CouplingKeywords::block(const KeywordBlock& b) {
-  const size_t first = b.name == "DEFINE_DE_TO_SURFACE_COUPLING_TITLE" ? 1 : 0;
+void CouplingKeywords::coupling(const KeywordBlock& b, size_t first) {
   auto at = [&](size_t c) { return Where{file_, b.name, b.cards[c].line}; };
   // Card 2 may be left out (all its defaults): a blank card 2 that ends the
   // keyword is spacing to the reader.
@@ -64,12 +60,9 @@ void CouplingKeywords::block(const KeywordBlock& b) {
   d.damp = f2.real(2, 0.0);
   const int64_t bsort = f2.integer(3, 0);
   for (size_t k = 0; k < 3; ++k) e.lcv[k] = f2.integer(4 + k, 0);
-  if (d.frics < 0.0) fail(e.card2, "field FRICS (static friction) must not be negative");
-  if (d.fricd < 0.0) fail(e.card2, "field FRICD (rolling friction) must not be negative");
-  if (!(d.damp >= 0.0 && d.damp <= 1.0))
-    fail(e.card2, "field DAMP (fraction of critical damping) must lie in [0, 1]");
   if (bsort < 0) fail(e.card2, "field BSORT must not be negative (0 or blank means 100)");
   d.bsort = bsort == 0 ? 100 : static_cast<int>(std::min<int64_t>(bsort, 1 << 30));
+  check(e.card2, d.check());
   for (size_t k = 0; k < 3; ++k)
     if (e.lcv[k] < 0)
       fail(e.card2, std::string("field ") + kCard2[4 + k].name + " must be a curve id (0 or blank: none)");
@@ -79,16 +72,14 @@ void CouplingKeywords::block(const KeywordBlock& b) {
     const Where w = at(first + 2);
     const CardFields f4(b.cards[first + 2], kCard4, w);
     const double sfp = f4.real(0, 0.0);
-    if (sfp < 0.0) fail(w, "field SFP (penalty scale) must be positive (0 or blank means 1)");
-    d.sfp = sfp == 0.0 ? 1.0 : sfp;
+    d.sfp = sfp == 0.0 ? 1.0 : sfp;  // 0 or blank: 1
     d.sft = f4.real(1, 1.0);
-    if (d.sft < 0.0) fail(w, "field SFT (shell thickness scale) must not be negative (blank means 1)");
     if (f4.integer(2, 0) != 0)
       fail(w, "field CID_RCF (local axes of the force output) is not supported; leave it 0");
     d.birth = f4.real(3, 0.0);
     const double death = f4.real(4, 0.0);
     d.death = death == 0.0 ? 1e20 : death;
-    if (!(d.death > d.birth)) fail(w, "field DT (death time) must be later than BT (birth time)");
+    check(w, d.check());
   }
   entries_.push_back(std::move(e));
 }

@@ -16,6 +16,7 @@
 #include "demfem/fem/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
 #include "fem_keywords.hpp"
+#include "keyword_family.hpp"
 
 namespace demfem::io {
 
@@ -31,12 +32,10 @@ struct CouplingView {
   const fem::Model& fem;                                     // WorldModel::fem, its parts resolved
 };
 
-class CouplingKeywords {
+class CouplingKeywords : public KeywordFamily {
  public:
-  explicit CouplingKeywords(std::string file) : file_(std::move(file)) {}
-
-  static bool reads(const std::string& keyword);
-  void block(const KeywordBlock& b);  // one keyword: one coupling
+  explicit CouplingKeywords(std::string file) : KeywordFamily(std::move(file)) {}
+  bool read(const KeywordBlock& b) override;  // one keyword: one coupling
 
   // The couplings in deck order, their spheres, surface parts and curves
   // resolved. Throws demfem::Error (InvalidInput) naming file, line, keyword
@@ -51,9 +50,8 @@ class CouplingKeywords {
     Where card1, card2;
   };
 
-  [[noreturn]] void fail(const Where& w, const std::string& msg) const;
+  void coupling(const KeywordBlock& b, size_t first);
 
-  std::string file_;
   std::vector<Entry> entries_;
 };
 

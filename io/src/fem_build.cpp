@@ -9,11 +9,6 @@
 #include "fem_keywords.hpp"
 
 namespace demfem::io {
-namespace {
-
-std::string str(int64_t v) { return std::to_string(v); }
-
-}  // namespace
 
 struct FemKeywords::Build {
   FemKeywords& k;
@@ -46,12 +41,7 @@ struct FemKeywords::Build {
     return -1;
   }
 
-  int curve(int64_t lcid, const Where& w) const {
-    if (lcid == 0) return -1;
-    for (size_t c = 0; c < in.curves.size(); ++c)
-      if (in.curves[c].id == lcid) return static_cast<int>(c);
-    fail(w, "curve " + str(lcid) + " is not defined (*DEFINE_CURVE)");
-  }
+  int curve(int64_t lcid, const Where& w) const { return lcid == 0 ? -1 : k.curve_index(in.curves, lcid, w); }
 
   // A node the FE keywords name: it must be a node of a shell element.
   int32_t shell_node(int64_t nid, const Where& w, const std::string& context) const {

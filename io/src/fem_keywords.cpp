@@ -4,14 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "demfem/base/status.hpp"
 
 namespace demfem::io {
 namespace {
-
-using Layout = std::vector<Field>;
 
 const Layout kTitle = {{"TITLE", 80}};
 const Layout kSection1 = {{"SECID", 10}, {"ELFORM", 10},  {"SHRF", 10},  {"NIP", 10},
@@ -58,67 +55,9 @@ const Layout kGeneration2 = {{"XC", 10}, {"YC", 10}, {"ZC", 10},    {"NX", 10},
 const Layout kDamping = {{"LCID", 10}, {"VALDMP", 10}, {"STX", 10}, {"STY", 10},
                          {"STZ", 10},  {"SRX", 10},    {"SRY", 10}, {"SRZ", 10}};
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-std::string str(int64_t v) { return std::to_string(v); }
-
 bool valid_dof(int64_t dof) { return (dof >= 1 && dof <= 3) || (dof >= 5 && dof <= 7); }
 
 }  // namespace
-
-bool FemKeywords::streams(const std::string& k) {
-  return k == "ELEMENT_SHELL" || k == "ELEMENT_SHELL_THICKNESS";
-}
-
-bool FemKeywords::reads(const std::string& k) {
-  static const std::set<std::string> names = {
-      "SECTION_SHELL",
-      "SECTION_SHELL_TITLE",
-      "HOURGLASS",
-      "HOURGLASS_TITLE",
-      "MAT_RIGID",
-      "MAT_RIGID_TITLE",
-      "MAT_020",
-      "MAT_020_TITLE",
-      "MAT_VISCOELASTIC",
-      "MAT_VISCOELASTIC_TITLE",
-      "MAT_006",
-      "MAT_006_TITLE",
-      "SET_PART_LIST",
-      "SET_PART_LIST_TITLE",
-      "SET_SEGMENT",
-      "SET_SEGMENT_TITLE",
-      "SET_SHELL_LIST",
-      "SET_SHELL_LIST_TITLE",
-      "SET_SHELL",
-      "SET_SHELL_TITLE",
-      "BOUNDARY_SPC_NODE",
-      "BOUNDARY_SPC_SET",
-      "LOAD_NODE_POINT",
-      "LOAD_NODE_SET",
-      "LOAD_SEGMENT",
-      "LOAD_SEGMENT_SET",
-      "BOUNDARY_PRESCRIBED_MOTION_NODE",
-      "BOUNDARY_PRESCRIBED_MOTION_SET",
-      "BOUNDARY_PRESCRIBED_MOTION_RIGID",
-      "INITIAL_VELOCITY",
-      "INITIAL_VELOCITY_GENERATION",
-      "DAMPING_GLOBAL",
-      "DEMFEM_RIGID_SHAPE",
-  };
-  return streams(k) || names.count(k) > 0;
-}
-
-void FemKeywords::fail(const Where& w, const std::string& msg) const {
-  throw Error(Status::InvalidInput, w.prefix() + msg);
-}
-
-void FemKeywords::need_cards(const KeywordBlock& b, size_t n) const {
-  if (b.cards.size() < n)
-    fail(at(b, b.line), "expects " + std::to_string(n) + " card(s), found " + std::to_string(b.cards.size()));
-}
 
 void FemKeywords::card(const KeywordBlock& b, const Card& c) {
   const bool with_thickness = b.name == "ELEMENT_SHELL_THICKNESS";
@@ -128,32 +67,56 @@ void FemKeywords::card(const KeywordBlock& b, const Card& c) {
   thickness_pending_ = with_thickness;
 }
 
-void FemKeywords::block(const KeywordBlock& b) {
-  const std::string& k = b.name;
-  // The end of a streamed keyword: a last element without its thickness
-  // card (a trailing blank line is spacing) takes the section's.
-  if (streams(k)) {
-    thickness_pending_ = false;
-    return;
-  }
-  const bool titled = ends_with(k, "_TITLE");
-  if (k.rfind("SECTION_SHELL", 0) == 0) return section(b, titled);
-  if (k.rfind("HOURGLASS", 0) == 0) return hourglass(b, titled);
-  if (k == "DEMFEM_RIGID_SHAPE") return rigid_shape(b);
-  if (k.rfind("MAT_RIGID", 0) == 0 || k.rfind("MAT_020", 0) == 0) return rigid(b, titled);
-  if (k.rfind("MAT_VISCOELASTIC", 0) == 0 || k.rfind("MAT_006", 0) == 0) return viscoelastic(b, titled);
-  if (k.rfind("SET_PART_LIST", 0) == 0) return id_set(b, titled, "part", kPartList, part_sets_);
-  if (k.rfind("SET_SHELL", 0) == 0) return id_set(b, titled, "shell", kShellList, shell_sets_);
-  if (k.rfind("SET_SEGMENT", 0) == 0) return segment_set(b, titled);
-  if (k == "BOUNDARY_SPC_NODE" || k == "BOUNDARY_SPC_SET") return spc(b, k == "BOUNDARY_SPC_SET");
-  if (k == "LOAD_NODE_POINT" || k == "LOAD_NODE_SET") return point_load(b, k == "LOAD_NODE_SET");
-  if (k == "LOAD_SEGMENT" || k == "LOAD_SEGMENT_SET") return pressure(b, k == "LOAD_SEGMENT_SET");
-  if (k == "BOUNDARY_PRESCRIBED_MOTION_NODE") return motion(b, Target::Node);
-  if (k == "BOUNDARY_PRESCRIBED_MOTION_SET") return motion(b, Target::NodeSet);
-  if (k == "BOUNDARY_PRESCRIBED_MOTION_RIGID") return motion(b, Target::Rigid);
-  if (k == "INITIAL_VELOCITY") return velocity(b);
-  if (k == "INITIAL_VELOCITY_GENERATION") return generation(b);
-  if (k == "DAMPING_GLOBAL") return damping(b);
+void FemKeywords::end_streamed(const KeywordBlock&) {
+  // A last element without its thickness card (a trailing blank line is
+  // spacing) takes the section's.
+  thickness_pending_ = false;
+}
+
+bool FemKeywords::read(const KeywordBlock& b) {
+  using F = FemKeywords;
+  static const std::vector<KeywordEntry<F>> table = {
+      {"SECTION_SHELL", [](F& k, const KeywordBlock& kb) { k.section(kb, false); }},
+      {"SECTION_SHELL_TITLE", [](F& k, const KeywordBlock& kb) { k.section(kb, true); }},
+      {"HOURGLASS", [](F& k, const KeywordBlock& kb) { k.hourglass(kb, false); }},
+      {"HOURGLASS_TITLE", [](F& k, const KeywordBlock& kb) { k.hourglass(kb, true); }},
+      {"MAT_RIGID", [](F& k, const KeywordBlock& kb) { k.rigid(kb, false); }},
+      {"MAT_RIGID_TITLE", [](F& k, const KeywordBlock& kb) { k.rigid(kb, true); }},
+      {"MAT_020", [](F& k, const KeywordBlock& kb) { k.rigid(kb, false); }},
+      {"MAT_020_TITLE", [](F& k, const KeywordBlock& kb) { k.rigid(kb, true); }},
+      {"MAT_VISCOELASTIC", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, false); }},
+      {"MAT_VISCOELASTIC_TITLE", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, true); }},
+      {"MAT_006", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, false); }},
+      {"MAT_006_TITLE", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, true); }},
+      {"SET_PART_LIST",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, false, "part", kPartList, k.part_sets_); }},
+      {"SET_PART_LIST_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, true, "part", kPartList, k.part_sets_); }},
+      {"SET_SHELL_LIST",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, false, "shell", kShellList, k.shell_sets_); }},
+      {"SET_SHELL_LIST_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, true, "shell", kShellList, k.shell_sets_); }},
+      {"SET_SHELL",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, false, "shell", kShellList, k.shell_sets_); }},
+      {"SET_SHELL_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.id_set(kb, true, "shell", kShellList, k.shell_sets_); }},
+      {"SET_SEGMENT", [](F& k, const KeywordBlock& kb) { k.segment_set(kb, false); }},
+      {"SET_SEGMENT_TITLE", [](F& k, const KeywordBlock& kb) { k.segment_set(kb, true); }},
+      {"BOUNDARY_SPC_NODE", [](F& k, const KeywordBlock& kb) { k.spc(kb, false); }},
+      {"BOUNDARY_SPC_SET", [](F& k, const KeywordBlock& kb) { k.spc(kb, true); }},
+      {"LOAD_NODE_POINT", [](F& k, const KeywordBlock& kb) { k.point_load(kb, false); }},
+      {"LOAD_NODE_SET", [](F& k, const KeywordBlock& kb) { k.point_load(kb, true); }},
+      {"LOAD_SEGMENT", [](F& k, const KeywordBlock& kb) { k.pressure(kb, false); }},
+      {"LOAD_SEGMENT_SET", [](F& k, const KeywordBlock& kb) { k.pressure(kb, true); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_NODE", [](F& k, const KeywordBlock& kb) { k.motion(kb, Target::Node); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_SET", [](F& k, const KeywordBlock& kb) { k.motion(kb, Target::NodeSet); }},
+      {"BOUNDARY_PRESCRIBED_MOTION_RIGID", [](F& k, const KeywordBlock& kb) { k.motion(kb, Target::Rigid); }},
+      {"INITIAL_VELOCITY", [](F& k, const KeywordBlock& kb) { k.velocity(kb); }},
+      {"INITIAL_VELOCITY_GENERATION", [](F& k, const KeywordBlock& kb) { k.generation(kb); }},
+      {"DAMPING_GLOBAL", [](F& k, const KeywordBlock& kb) { k.damping(kb); }},
+      {"DEMFEM_RIGID_SHAPE", [](F& k, const KeywordBlock& kb) { k.rigid_shape(kb); }},
+  };
+  return dispatch(*this, table, b);
 }
 
 int FemKeywords::shell_section_line(int64_t secid) const {

@@ -19,6 +19,7 @@
 #include "demfem/core/particles.hpp"
 #include "demfem/fem/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
+#include "keyword_family.hpp"
 
 namespace demfem::io {
 
@@ -60,15 +61,15 @@ struct DeckView {
   const std::vector<VelocityCard>& node_velocities;          // *INITIAL_VELOCITY_NODE
 };
 
-class FemKeywords {
+class FemKeywords : public KeywordFamily {
  public:
-  explicit FemKeywords(std::string file) : file_(std::move(file)) {}
+  explicit FemKeywords(std::string file) : KeywordFamily(std::move(file)) {}
 
-  // Whether a keyword is read here; the streamed ones come card by card.
-  static bool reads(const std::string& keyword);
-  static bool streams(const std::string& keyword);
-  void card(const KeywordBlock& b, const Card& c);  // one card of a streamed keyword
-  void block(const KeywordBlock& b);                // a whole keyword, or the end of a streamed one
+  bool read(const KeywordBlock& b) override;  // a whole keyword
+  // The streamed ones (the shells) come card by card, then end.
+  static bool streams(const std::string& k) { return k == "ELEMENT_SHELL" || k == "ELEMENT_SHELL_THICKNESS"; }
+  void card(const KeywordBlock& b, const Card& c);
+  void end_streamed(const KeywordBlock& b);
 
   // The line of *SECTION_SHELL `secid`, or 0 if there is none.
   int shell_section_line(int64_t secid) const;
@@ -170,10 +171,7 @@ class FemKeywords {
 
   struct Build;  // resolving the records (fem_build.cpp)
 
-  Where at(const KeywordBlock& b, int line) const { return {file_, b.name, line}; }
-  [[noreturn]] void fail(const Where& w, const std::string& msg) const;
   void warn(const Where& w, const std::string& msg) { warnings_.push_back(w.prefix() + msg); }
-  void need_cards(const KeywordBlock& b, size_t n) const;
 
   void shell_card(const KeywordBlock& b, const Card& c);
   void thickness_card(const KeywordBlock& b, const Card& c);
@@ -194,7 +192,6 @@ class FemKeywords {
   void damping(const KeywordBlock& b);
   void rigid_shape(const KeywordBlock& b);
 
-  std::string file_;
   std::vector<SectionCard> sections_;
   std::vector<HourglassCard> hourglasses_;
   std::vector<MaterialCard> materials_;

@@ -9,8 +9,6 @@
 namespace demfem::io {
 namespace {
 
-using Layout = std::vector<Field>;
-
 const Layout kInjection1 = {{"PID", 10}, {"SID", 10}, {"XC", 10}, {"YC", 10},
                             {"ZC", 10},  {"XL", 10},  {"YL", 10}, {"CID", 10}};
 const Layout kInjection2 = {{"RMASS", 10}, {"RMIN", 10}, {"RMAX", 10}, {"VX", 10},
@@ -22,25 +20,19 @@ const Layout kRegion = {{"ID", 10}, {"TYPE", 10},   {"XM", 10},     {"YM", 10},
 const Layout kBox = {{"BOXID", 10}, {"XMN", 10}, {"XMX", 10}, {"YMN", 10},
                      {"YMX", 10},   {"ZMN", 10}, {"ZMX", 10}};
 
-bool titled(const std::string& k) { return k.size() > 6 && k.compare(k.size() - 6, 6, "_TITLE") == 0; }
-
 }  // namespace
 
-bool SourceKeywords::reads(const std::string& k) {
-  for (const char* base : {"DEFINE_DE_INJECTION", "DEFINE_DE_ACTIVE_REGION", "DEFINE_BOX"})
-    if (k == base || k == std::string(base) + "_TITLE") return true;
-  return false;
-}
-
-void SourceKeywords::fail(const Where& w, const std::string& msg) const {
-  throw Error(Status::InvalidInput, w.prefix() + msg);
-}
-
-void SourceKeywords::block(const KeywordBlock& b) {
-  const size_t first = titled(b.name) ? 1 : 0;
-  if (b.name.rfind("DEFINE_DE_INJECTION", 0) == 0) return injection(b, first);
-  if (b.name.rfind("DEFINE_DE_ACTIVE_REGION", 0) == 0) return region(b, first);
-  return box(b, first);
+bool SourceKeywords::read(const KeywordBlock& b) {
+  using S = SourceKeywords;
+  static const std::vector<KeywordEntry<S>> table = {
+      {"DEFINE_DE_INJECTION", [](S& k, const KeywordBlock& kb) { k.injection(kb, 0); }},
+      {"DEFINE_DE_INJECTION_TITLE", [](S& k, const KeywordBlock& kb) { k.injection(kb, 1); }},
+      {"DEFINE_DE_ACTIVE_REGION", [](S& k, const KeywordBlock& kb) { k.region(kb, 0); }},
+      {"DEFINE_DE_ACTIVE_REGION_TITLE", [](S& k, const KeywordBlock& kb) { k.region(kb, 1); }},
+      {"DEFINE_BOX", [](S& k, const KeywordBlock& kb) { k.box(kb, 0); }},
+      {"DEFINE_BOX_TITLE", [](S& k, const KeywordBlock& kb) { k.box(kb, 1); }},
+  };
+  return dispatch(*this, table, b);
 }
 
 void SourceKeywords::injection(const KeywordBlock& b, size_t first) {

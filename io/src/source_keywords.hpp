@@ -10,15 +10,14 @@
 
 #include "demfem/core/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
+#include "keyword_family.hpp"
 
 namespace demfem::io {
 
-class SourceKeywords {
+class SourceKeywords : public KeywordFamily {
  public:
-  explicit SourceKeywords(std::string file) : file_(std::move(file)) {}
-
-  static bool reads(const std::string& keyword);
-  void block(const KeywordBlock& b);
+  explicit SourceKeywords(std::string file) : KeywordFamily(std::move(file)) {}
+  bool read(const KeywordBlock& b) override;
 
   // Fills model.injections and model.active_region (the sphere parts must be
   // resolved). Throws demfem::Error (InvalidInput) naming file, line, keyword.
@@ -38,12 +37,10 @@ class SourceKeywords {
     Vec3 margin;
     Where where;
   };
-  [[noreturn]] void fail(const Where& w, const std::string& msg) const;
   void injection(const KeywordBlock& b, size_t first);
   void region(const KeywordBlock& b, size_t first);
   void box(const KeywordBlock& b, size_t first);
 
-  std::string file_;
   std::vector<InjectionCard> injections_;
   std::vector<RegionCard> regions_;
   std::map<int64_t, Box> boxes_;

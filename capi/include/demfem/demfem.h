@@ -188,6 +188,31 @@ DEMFEM_API demfem_status demfem_contact_def_init(demfem_contact_def* def, int64_
 #define demfem_contact_def_default(def) demfem_contact_def_init((def), (int64_t)sizeof(*(def)))
 DEMFEM_API demfem_status demfem_contact_set(demfem_world* world, const demfem_contact_def* def);
 
+/* *DEMFEM_DE_PAIR: the contact coefficients between the spheres of two parts
+ * (or of one part among themselves) where they differ from those of
+ * demfem_contact_set. Only the fields whose DEMFEM_PAIR_* bit is in `given`
+ * are taken; the others keep the global value, whenever that is set. cor
+ * acts with the Hertz law, ndamp and tdamp with the linear law. A pair named
+ * twice is refused (DEMFEM_STATUS_INVALID_ARGUMENT). */
+#define DEMFEM_PAIR_FRIC 1
+#define DEMFEM_PAIR_FRICR 2
+#define DEMFEM_PAIR_FRICT 4
+#define DEMFEM_PAIR_COR 8
+#define DEMFEM_PAIR_NDAMP 16
+#define DEMFEM_PAIR_TDAMP 32
+typedef struct demfem_contact_pair_def {
+  int64_t size;
+  demfem_id part_i, part_j; /* sphere parts (demfem_part_add or _find) */
+  int32_t given;            /* DEMFEM_PAIR_* bits of the fields set below */
+  int32_t reserved;
+  double fric, fricr, frict; /* Coulomb, rolling and twisting friction */
+  double cor;                /* restitution (Hertz) */
+  double ndamp, tdamp;       /* fractions of critical damping (linear) */
+} demfem_contact_pair_def;
+DEMFEM_API demfem_status demfem_contact_pair_def_init(demfem_contact_pair_def* def, int64_t size);
+#define demfem_contact_pair_def_default(def) demfem_contact_pair_def_init((def), (int64_t)sizeof(*(def)))
+DEMFEM_API demfem_status demfem_contact_pair_add(demfem_world* world, const demfem_contact_pair_def* def);
+
 /* *CONTROL_TERMINATION, *CONTROL_TIMESTEP, *DATABASE_GLSTAT / _BINARY_D3PLOT
  * intervals and a constant gravity (*LOAD_BODY with the acceleration vector
  * itself: {0, 0, -9.81} pulls toward -z). */

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "demfem/base/rules.hpp"
+
 namespace demfem::coupling {
 
 struct CouplingDefinition {
@@ -24,6 +26,18 @@ struct CouplingDefinition {
   double sft = 1.0;     // scale on the shell thickness (the sphere touches the surface, not the mid-plane)
   double birth = 0.0;   // BT
   double death = 1e20;  // DT
+
+  // FRICS, FRICD, SFT not negative; DAMP in [0, 1]; SFP positive; BSORT at
+  // least 1; DT after BT.
+  FieldCheck check() const {
+    if (FieldCheck e = rule::first({rule::not_negative("FRICS", frics), rule::not_negative("FRICD", fricd),
+                                    rule::fraction("DAMP", damp), rule::positive("SFP", sfp),
+                                    rule::not_negative("SFT", sft)}))
+      return e;
+    if (bsort < 1) return FieldError{"BSORT", "must be at least 1"};
+    if (!(death > birth)) return FieldError{"DT", "must be later than BT"};
+    return std::nullopt;
+  }
 
   // Resolved by the deck reader.
   std::vector<int64_t> spheres;  // node ids of the coupled spheres, ascending (empty: none)

@@ -1,0 +1,107 @@
+// Reading the run's own keywords (run_keywords.hpp).
+#include "run_keywords.hpp"
+
+namespace demfem::io {
+namespace {
+
+const Layout kTermination = {{"ENDTIM", 10}, {"ENDCYC", 10}, {"DTMIN", 10}, {"ENDENG", 10}, {"ENDMAS", 10}};
+const Layout kTimestep = {{"DTINIT", 10}, {"TSSFAC", 10}, {"ISDO", 10},  {"TSLIMT", 10},
+                          {"DT2MS", 10},  {"LCTM", 10},   {"ERODE", 10}, {"MS1ST", 10}};
+const Layout kBodyLoad = {{"LCID", 10}, {"SF", 10}, {"LCIDDR", 10}, {"XC", 10},
+                          {"YC", 10},   {"ZC", 10}, {"CID", 10}};
+const Layout kCurve = {{"LCID", 10}, {"SIDR", 10}, {"SFA", 10},   {"SFO", 10},
+                       {"OFFA", 10}, {"OFFO", 10}, {"DATTYP", 10}};
+const Layout kCurvePoint = {{"A", 20}, {"O", 20}};
+const Layout kDatabase = {{"DT", 10}, {"BINARY", 10}, {"LCUR", 10}, {"IOOPT", 10}};
+
+}  // namespace
+
+bool RunKeywords::read(const KeywordBlock& b) {
+  using R = RunKeywords;
+  static const std::vector<KeywordEntry<R>> table = {
+      {"TITLE",
+       [](R& k, const KeywordBlock& kb) {
+         if (!kb.cards.empty()) k.model_.title = kb.cards[0].text;
+       }},
+      {"CONTROL_TERMINATION", [](R& k, const KeywordBlock& kb) { k.termination(kb); }},
+      {"CONTROL_TIMESTEP", [](R& k, const KeywordBlock& kb) { k.timestep(kb); }},
+      {"DATABASE_GLSTAT", [](R& k, const KeywordBlock& kb) { k.database(kb, k.model_.output.glstat_dt); }},
+      {"DATABASE_BINARY_D3PLOT",
+       [](R& k, const KeywordBlock& kb) { k.database(kb, k.model_.output.d3plot_dt); }},
+      {"DEFINE_CURVE", [](R& k, const KeywordBlock& kb) { k.curve(kb, false); }},
+      {"DEFINE_CURVE_TITLE", [](R& k, const KeywordBlock& kb) { k.curve(kb, true); }},
+      {"LOAD_BODY_X", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 0); }},
+      {"LOAD_BODY_Y", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 1); }},
+      {"LOAD_BODY_Z", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 2); }},
+  };
+  return dispatch(*this, table, b);
+}
+
+void RunKeywords::termination(const KeywordBlock& b) {
+  need_cards(b, 1);
+  const CardFields f = fields(b, 0, kTermination);
+  model_.time.end_time = f.real(0);
+  if (!(model_.time.end_time > 0.0)) fail(at(b, b.cards[0].line), "field ENDTIM must be positive");
+}
+
+void RunKeywords::timestep(const KeywordBlock& b) {
+  need_cards(b, 1);
+  const CardFields f = fields(b, 0, kTimestep);
+  TimeControl& time = model_.time;
+  time.dtinit = f.real(0, 0.0);
+  const double tssfac = f.real(1, 0.0);
+  time.tssfac = tssfac == 0.0 ? 0.9 : tssfac;  // 0 or blank: the default
+  check(at(b, b.cards[0].line), time.check());
+}
+
+void RunKeywords::database(const KeywordBlock& b, double& dt) {
+  need_cards(b, 1);
+  const CardFields f = fields(b, 0, kDatabase);
+  dt = f.real(0, 0.0);
+  if (dt < 0.0) fail(at(b, b.cards[0].line), "field DT must not be negative");
+}
+
+void RunKeywords::curve(const KeywordBlock& b, bool titled) {
+  const size_t first = titled ? 1 : 0;
+  need_cards(b, first + 1);
+  const CardFields h = fields(b, first, kCurve);
+  const Where w = at(b, b.cards[first].line);
+  Curve c;
+  c.id = h.integer(0, 0);
+  if (c.id <= 0) fail(w, "field LCID must be a positive curve id");
+  double sfa = h.real(2, 1.0), sfo = h.real(3, 1.0);
+  if (sfa == 0.0) sfa = 1.0;
+  if (sfo == 0.0) sfo = 1.0;
+  const double offa = h.real(4, 0.0), offo = h.real(5, 0.0);
+  for (size_t k = first + 1; k < b.cards.size(); ++k) {
+    const CardFields p = fields(b, k, kCurvePoint);
+    const double a = sfa * (p.real(0) + offa);
+    if (!c.abscissa.empty() && !(a > c.abscissa.back()))
+      fail(at(b, b.cards[k].line), "curve " + str(c.id) + ": abscissae must increase");
+    c.abscissa.push_back(a);
+    c.ordinate.push_back(sfo * (p.real(1) + offo));
+  }
+  if (c.abscissa.empty()) fail(w, "curve " + str(c.id) + " has no points");
+  for (const Curve& other : model_.loading.curves)
+    if (other.id == c.id) fail(w, "curve " + str(c.id) + " is defined twice");
+  model_.loading.curves.push_back(std::move(c));
+}
+
+void RunKeywords::body_load(const KeywordBlock& b, int axis) {
+  need_cards(b, 1);
+  const CardFields f = fields(b, 0, kBodyLoad);
+  body_cards_.push_back({axis, f.integer(0, 0), f.real(1, 1.0), at(b, b.cards[0].line)});
+}
+
+void RunKeywords::build() {
+  for (const BodyLoadCard& bc : body_cards_)
+    model_.loading.body_loads.push_back(
+        {bc.axis, bc.lcid == 0 ? -1 : curve_index(model_.loading.curves, bc.lcid, bc.where), bc.sf});
+}
+
+void RunKeywords::require_end_time() const {
+  if (!(model_.time.end_time > 0.0))
+    throw Error(Status::InvalidInput, file_ + ": *CONTROL_TERMINATION with a positive ENDTIM is required");
+}
+
+}  // namespace demfem::io
