@@ -43,13 +43,194 @@ int size_class(double r, double rmin, int nclass) {
   return std::clamp(c, 0, nclass - 1);
 }
 
+// The spheres' size classes (radius doubling per class) and bounding box.
+struct Classes {
+  double rmin = 0.0, rmax = 0.0;
+  Vec3 lo, hi;
+  int count = 0;                     // classes
+  std::vector<uint8_t> of;           // [n] class of each sphere
+  double rmax_of[kMaxClasses] = {};  // the largest radius in each class
+  size_t members[kMaxClasses] = {};  // spheres in each class
+};
+
+Classes classify(const Particles& p) {
+  const size_t n = p.size();
+  Classes c;
+  c.rmin = c.rmax = p.radius[0];
+  c.lo = c.hi = p.x[0];
+  for (size_t i = 0; i < n; ++i) {
+    c.rmin = std::min(c.rmin, p.radius[i]);
+    c.rmax = std::max(c.rmax, p.radius[i]);
+    for (int k = 0; k < 3; ++k) {
+      c.lo[k] = std::min(c.lo[k], p.x[i][k]);
+      c.hi[k] = std::max(c.hi[k], p.x[i][k]);
+    }
+  }
+  c.count = std::min(kMaxClasses, 1 + static_cast<int>(std::floor(std::log2(c.rmax / c.rmin))));
+  c.of.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int k = size_class(p.radius[i], c.rmin, c.count);
+    c.of[i] = static_cast<uint8_t>(k);
+    c.rmax_of[k] = std::max(c.rmax_of[k], p.radius[i]);
+    ++c.members[k];
+  }
+  return c;
+}
+
+// The grid of one class: the cell the largest interaction range `h` in it,
+// coarsened for a sparse cloud in a large box until it is O(members) in size
+// (counted in doubles: the spans may be huge); a periodic axis keeps at
+// least three cells.
+void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, double h, size_t members) {
+  double dims[3];
+  for (int k = 0; k < 3; ++k) {
+    if (domain.periodic[k]) {
+      const double len = domain.length(k);
+      dims[k] = std::max(1.0, std::floor(len / h));
+      if (dims[k] < 3.0)
+        throw Error(Status::TooSmallPeriodicBox,
+                    "periodic length " + std::to_string(len) + " along " + "xyz"[k] +
+                        " is less than 3 times the interaction range " + std::to_string(h));
+      g.origin[k] = domain.lo[k];
+      g.cell[k] = len / dims[k];
+    } else {
+      g.origin[k] = lo[k];
+      g.cell[k] = h;
+      dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / h);
+    }
+  }
+  const double max_cells = 2.0 * static_cast<double>(members) + 1000.0;
+  for (double total = dims[0] * dims[1] * dims[2]; total > max_cells; total = dims[0] * dims[1] * dims[2]) {
+    const double f = std::max(1.01, std::cbrt(total / max_cells) * 1.01);
+    bool coarsened = false;
+    for (int k = 0; k < 3; ++k) {
+      if (domain.periodic[k] && dims[k] > 3.0) {
+        dims[k] = std::max(3.0, std::floor(dims[k] / f));
+        g.cell[k] = domain.length(k) / dims[k];
+        coarsened = true;
+      } else if (!domain.periodic[k] && dims[k] > 1.0) {
+        g.cell[k] *= f;
+        dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / g.cell[k]);
+        coarsened = true;
+      }
+    }
+    if (!coarsened) break;
+  }
+  for (int k = 0; k < 3; ++k) g.dims[k] = static_cast<int>(dims[k]);
+  g.cell_start.assign(g.cells() + 1, 0);
+}
+
+// Counting sort of each class into its grid, then the copies the search
+// reads in cell order.
+void bin(Grid* grids, const Classes& c, const Particles& p) {
+  const size_t n = p.size();
+  std::vector<uint32_t> cell_of(n);
+  for (size_t i = 0; i < n; ++i) {
+    Grid& g = grids[c.of[i]];
+    const size_t ci = g.index(g.coord(p.x[i].x, 0), g.coord(p.x[i].y, 1), g.coord(p.x[i].z, 2));
+    cell_of[i] = static_cast<uint32_t>(ci);
+    ++g.cell_start[ci + 1];
+  }
+  for (int k = 0; k < c.count; ++k) {
+    Grid& g = grids[k];
+    if (c.members[k] == 0) continue;
+    for (size_t q = 0; q < g.cells(); ++q) g.cell_start[q + 1] += g.cell_start[q];
+    g.items.resize(c.members[k]);
+  }
+  {
+    std::vector<std::vector<uint32_t>> cursor(static_cast<size_t>(c.count));
+    for (int k = 0; k < c.count; ++k)
+      if (c.members[k]) cursor[k].assign(grids[k].cell_start.begin(), grids[k].cell_start.end() - 1);
+    for (size_t i = 0; i < n; ++i) {
+      Grid& g = grids[c.of[i]];
+      g.items[cursor[c.of[i]][cell_of[i]]++] = static_cast<uint32_t>(i);
+    }
+  }
+  for (int k = 0; k < c.count; ++k) {
+    Grid& g = grids[k];
+    g.packed.resize(g.items.size());
+    g.ids.resize(g.items.size());
+    for (size_t q = 0; q < g.items.size(); ++q) {
+      const uint32_t j = g.items[q];
+      g.packed[q] = {p.x[j].x, p.x[j].y, p.x[j].z, p.radius[j]};
+      g.ids[q] = p.id[j];
+    }
+  }
+}
+
+// The rows: for each sphere, the partners it owns within r_i + r_j + reach,
+// from the 27 cells around it in the grids of its own and larger classes.
+void search(const Particles& p, const Domain& domain, const Grid* grids, const Classes& c, double reach,
+            const Vec3* shift, const std::vector<std::pair<int64_t, int64_t>>* excluded,
+            std::vector<uint32_t>& row_start, std::vector<uint32_t>& partner, std::vector<uint8_t>& image) {
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    const int64_t idi = p.id[i];
+    for (int b = c.of[i]; b < c.count; ++b) {
+      if (c.members[b] == 0) continue;
+      const Grid& g = grids[b];
+      const int c0[3] = {g.coord(xi.x, 0), g.coord(xi.y, 1), g.coord(xi.z, 2)};
+      for (int dz = -1; dz <= 1; ++dz) {
+        int cz = c0[2] + dz, iz = 1;
+        if (cz < 0 || cz >= g.dims[2]) {
+          if (!domain.periodic[2]) continue;
+          iz = cz < 0 ? 0 : 2;
+          cz = (cz + g.dims[2]) % g.dims[2];
+        }
+        for (int dy = -1; dy <= 1; ++dy) {
+          int cy = c0[1] + dy, iy = 1;
+          if (cy < 0 || cy >= g.dims[1]) {
+            if (!domain.periodic[1]) continue;
+            iy = cy < 0 ? 0 : 2;
+            cy = (cy + g.dims[1]) % g.dims[1];
+          }
+          // The three cells along x are contiguous in the cell order:
+          // scan them as one range, split only where x wraps around.
+          const size_t row_base = g.index(0, cy, cz);
+          auto scan = [&](int x0, int x1, int ix) {
+            const uint8_t img = static_cast<uint8_t>(ix + 3 * iy + 9 * iz);
+            // the query point moved by -shift instead of every candidate by +shift
+            const Vec3 q = xi - shift[img];
+            const Grid::Packed* __restrict packed = g.packed.data();
+            const int64_t* __restrict ids = g.ids.data();
+            const uint32_t end = g.cell_start[row_base + x1 + 1];
+            for (uint32_t k = g.cell_start[row_base + x0]; k < end; ++k) {
+              const Grid::Packed& cand = packed[k];
+              if (!owns(ri, idi, cand.r, ids[k])) continue;  // false for i itself
+              const double ex = cand.x - q.x, ey = cand.y - q.y, ez = cand.z - q.z;
+              const double cut = ri + cand.r + reach;
+              if (ex * ex + ey * ey + ez * ez < cut * cut) {
+                if (excluded && std::binary_search(excluded->begin(), excluded->end(),
+                                                   std::pair<int64_t, int64_t>(std::min(idi, ids[k]),
+                                                                               std::max(idi, ids[k]))))
+                  continue;
+                partner.push_back(g.items[k]);
+                image.push_back(img);
+              }
+            }
+          };
+          const int nx = g.dims[0], cx = c0[0];
+          const int lo_x = std::max(cx - 1, 0), hi_x = std::min(cx + 1, nx - 1);
+          scan(lo_x, hi_x, 1);
+          if (domain.periodic[0]) {
+            if (cx - 1 < 0) scan(nx - 1, nx - 1, 0);
+            if (cx + 1 >= nx) scan(0, 0, 2);
+          }
+        }
+      }
+    }
+    row_start[i + 1] = static_cast<uint32_t>(partner.size());
+  }
+}
+
 }  // namespace
 
 void NeighbourList::build(const Particles& p, const Domain& domain, const std::vector<uint32_t>& old_of_new) {
   const size_t n = p.size();
   const size_t old_n = row_start.empty() ? 0 : row_start.size() - 1;
   ++builds;
-
   for (int a = -1; a <= 1; ++a)
     for (int b = -1; b <= 1; ++b)
       for (int c = -1; c <= 1; ++c) {
@@ -58,7 +239,6 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
                domain.periodic[2] ? c * domain.length(2) : 0.0};
         shift[(a + 1) + 3 * (b + 1) + 9 * (c + 1)] = s;
       }
-
   // Keep the live contacts (under their new indices) and free the old list
   // before building the new one, so that the two lists never coexist.
   Live live = save_live_contacts(n, old_n, old_of_new);
@@ -69,174 +249,18 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
   std::vector<uint8_t> new_image;
   new_partner.reserve(old_pairs + old_pairs / 8 + 16);
   new_image.reserve(old_pairs + old_pairs / 8 + 16);
-
   if (n > 0) {
-    // Size classes and the bounding box of the spheres.
-    double rmin = p.radius[0], rmax = p.radius[0];
-    Vec3 lo = p.x[0], hi = p.x[0];
-    for (size_t i = 0; i < n; ++i) {
-      rmin = std::min(rmin, p.radius[i]);
-      rmax = std::max(rmax, p.radius[i]);
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p.x[i][k]);
-        hi[k] = std::max(hi[k], p.x[i][k]);
-      }
-    }
-    const int nclass = std::min(kMaxClasses, 1 + static_cast<int>(std::floor(std::log2(rmax / rmin))));
-    std::vector<uint8_t> cls(n);
-    double class_rmax[kMaxClasses] = {};
-    size_t class_count[kMaxClasses] = {};
-    for (size_t i = 0; i < n; ++i) {
-      const int c = size_class(p.radius[i], rmin, nclass);
-      cls[i] = static_cast<uint8_t>(c);
-      class_rmax[c] = std::max(class_rmax[c], p.radius[i]);
-      ++class_count[c];
-    }
-
+    const Classes classes = classify(p);
     // One grid per non-empty class, cell = the largest interaction range in it.
     Grid grids[kMaxClasses];
-    for (int c = 0; c < nclass; ++c) {
-      if (class_count[c] == 0) continue;
-      Grid& g = grids[c];
-      const double h = 2.0 * class_rmax[c] + skin + extra_range;
-      double dims[3];
-      for (int k = 0; k < 3; ++k) {
-        if (domain.periodic[k]) {
-          const double len = domain.length(k);
-          dims[k] = std::max(1.0, std::floor(len / h));
-          if (dims[k] < 3.0)
-            throw Error(Status::TooSmallPeriodicBox,
-                        "periodic length " + std::to_string(len) + " along " + "xyz"[k] +
-                            " is less than 3 times the interaction range " + std::to_string(h));
-          g.origin[k] = domain.lo[k];
-          g.cell[k] = len / dims[k];
-        } else {
-          g.origin[k] = lo[k];
-          g.cell[k] = h;
-          dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / h);
-        }
-      }
-      // A sparse cloud in a large box: coarsen the grid until it is
-      // O(members) in size (counted in doubles: the spans may be huge);
-      // a periodic axis keeps at least three cells.
-      const double max_cells = 2.0 * static_cast<double>(class_count[c]) + 1000.0;
-      for (double total = dims[0] * dims[1] * dims[2]; total > max_cells;
-           total = dims[0] * dims[1] * dims[2]) {
-        const double f = std::max(1.01, std::cbrt(total / max_cells) * 1.01);
-        bool coarsened = false;
-        for (int k = 0; k < 3; ++k) {
-          if (domain.periodic[k] && dims[k] > 3.0) {
-            dims[k] = std::max(3.0, std::floor(dims[k] / f));
-            g.cell[k] = domain.length(k) / dims[k];
-            coarsened = true;
-          } else if (!domain.periodic[k] && dims[k] > 1.0) {
-            g.cell[k] *= f;
-            dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / g.cell[k]);
-            coarsened = true;
-          }
-        }
-        if (!coarsened) break;
-      }
-      for (int k = 0; k < 3; ++k) g.dims[k] = static_cast<int>(dims[k]);
-      g.cell_start.assign(g.cells() + 1, 0);
-    }
-    // Counting sort of each class into its grid.
-    std::vector<uint32_t> cell_of(n);
-    for (size_t i = 0; i < n; ++i) {
-      Grid& g = grids[cls[i]];
-      const size_t ci = g.index(g.coord(p.x[i].x, 0), g.coord(p.x[i].y, 1), g.coord(p.x[i].z, 2));
-      cell_of[i] = static_cast<uint32_t>(ci);
-      ++g.cell_start[ci + 1];
-    }
-    for (int c = 0; c < nclass; ++c) {
-      Grid& g = grids[c];
-      if (class_count[c] == 0) continue;
-      for (size_t k = 0; k < g.cells(); ++k) g.cell_start[k + 1] += g.cell_start[k];
-      g.items.resize(class_count[c]);
-    }
-    {
-      std::vector<uint32_t> fill(n);
-      std::vector<std::vector<uint32_t>> cursor(nclass);
-      for (int c = 0; c < nclass; ++c)
-        if (class_count[c]) cursor[c].assign(grids[c].cell_start.begin(), grids[c].cell_start.end() - 1);
-      for (size_t i = 0; i < n; ++i) {
-        Grid& g = grids[cls[i]];
-        g.items[cursor[cls[i]][cell_of[i]]++] = static_cast<uint32_t>(i);
-      }
-    }
-    for (int c = 0; c < nclass; ++c) {
-      Grid& g = grids[c];
-      g.packed.resize(g.items.size());
-      g.ids.resize(g.items.size());
-      for (size_t k = 0; k < g.items.size(); ++k) {
-        const uint32_t j = g.items[k];
-        g.packed[k] = {p.x[j].x, p.x[j].y, p.x[j].z, p.radius[j]};
-        g.ids[k] = p.id[j];
-      }
-    }
-    // The search.
-    const double reach = skin + extra_range;
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 xi = p.x[i];
-      const double ri = p.radius[i];
-      const int64_t idi = p.id[i];
-      for (int b = cls[i]; b < nclass; ++b) {
-        if (class_count[b] == 0) continue;
-        const Grid& g = grids[b];
-        const int c0[3] = {g.coord(xi.x, 0), g.coord(xi.y, 1), g.coord(xi.z, 2)};
-        for (int dz = -1; dz <= 1; ++dz) {
-          int cz = c0[2] + dz, iz = 1;
-          if (cz < 0 || cz >= g.dims[2]) {
-            if (!domain.periodic[2]) continue;
-            iz = cz < 0 ? 0 : 2;
-            cz = (cz + g.dims[2]) % g.dims[2];
-          }
-          for (int dy = -1; dy <= 1; ++dy) {
-            int cy = c0[1] + dy, iy = 1;
-            if (cy < 0 || cy >= g.dims[1]) {
-              if (!domain.periodic[1]) continue;
-              iy = cy < 0 ? 0 : 2;
-              cy = (cy + g.dims[1]) % g.dims[1];
-            }
-            // The three cells along x are contiguous in the cell order:
-            // scan them as one range, split only where x wraps around.
-            const size_t row_base = g.index(0, cy, cz);
-            auto scan = [&](int x0, int x1, int ix) {
-              const uint8_t img = static_cast<uint8_t>(ix + 3 * iy + 9 * iz);
-              // the query point moved by -shift instead of every candidate by +shift
-              const Vec3 q = xi - shift[img];
-              const Grid::Packed* __restrict packed = g.packed.data();
-              const int64_t* __restrict ids = g.ids.data();
-              const uint32_t end = g.cell_start[row_base + x1 + 1];
-              for (uint32_t k = g.cell_start[row_base + x0]; k < end; ++k) {
-                const Grid::Packed& c = packed[k];
-                if (!owns(ri, idi, c.r, ids[k])) continue;  // false for i itself
-                const double ex = c.x - q.x, ey = c.y - q.y, ez = c.z - q.z;
-                const double cut = ri + c.r + reach;
-                if (ex * ex + ey * ey + ez * ez < cut * cut) {
-                  if (excluded && std::binary_search(excluded->begin(), excluded->end(),
-                                                     std::pair<int64_t, int64_t>(std::min(idi, ids[k]),
-                                                                                 std::max(idi, ids[k]))))
-                    continue;
-                  new_partner.push_back(g.items[k]);
-                  new_image.push_back(img);
-                }
-              }
-            };
-            const int nx = g.dims[0], cx = c0[0];
-            const int lo_x = std::max(cx - 1, 0), hi_x = std::min(cx + 1, nx - 1);
-            scan(lo_x, hi_x, 1);
-            if (domain.periodic[0]) {
-              if (cx - 1 < 0) scan(nx - 1, nx - 1, 0);
-              if (cx + 1 >= nx) scan(0, 0, 2);
-            }
-          }
-        }
-      }
-      new_row_start[i + 1] = static_cast<uint32_t>(new_partner.size());
-    }
+    for (int c = 0; c < classes.count; ++c)
+      if (classes.members[c] > 0)
+        size_grid(grids[c], domain, classes.lo, classes.hi, 2.0 * classes.rmax_of[c] + skin + extra_range,
+                  classes.members[c]);
+    bin(grids, classes, p);
+    search(p, domain, grids, classes, skin + extra_range, shift, excluded, new_row_start, new_partner,
+           new_image);
   }
-
   // Drop the slack of push_back's growth (the first build has no old size to
   // reserve from) before the history arrays are allocated: the grids are
   // gone by now, so this copy does not raise the peak.
@@ -245,7 +269,16 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
     new_partner.shrink_to_fit();
     new_image.shrink_to_fit();
   }
+  restore_history(live, new_row_start, new_partner);
+  row_start.swap(new_row_start);
+  partner.swap(new_partner);
+  image.swap(new_image);
+}
+
+void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t>& rows,
+                                    const std::vector<uint32_t>& partners) {
   // Give every saved contact's history to the same pair in the new list.
+  const size_t n = rows.size() - 1, np = partners.size();
   touching.assign(np, 0);
   shear.assign(np, Vec3{});
   roll.assign(history.rolling ? np : 0, Vec3{});
@@ -253,8 +286,8 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
   size_t c = 0;
   for (size_t i = 0; i < n && c < live.pair.size(); ++i) {
     for (; c < live.pair.size() && live.pair[c].i == i; ++c) {
-      for (uint32_t k = new_row_start[i]; k < new_row_start[i + 1]; ++k) {
-        if (new_partner[k] != live.pair[c].j) continue;
+      for (uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
+        if (partners[k] != live.pair[c].j) continue;
         touching[k] = 1;
         shear[k] = live.shear[c];
         if (history.rolling) roll[k] = live.roll[c];
@@ -263,9 +296,6 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
       }
     }
   }
-  row_start.swap(new_row_start);
-  partner.swap(new_partner);
-  image.swap(new_image);
 }
 
 NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,

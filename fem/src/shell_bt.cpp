@@ -102,6 +102,74 @@ void to_global(const Vec3& e1, const Vec3& e2, const Vec3& e3, double sxx, doubl
   out[5] = comp(2, 0);
 }
 
+// The step's failures, out of the element loop (cold).
+[[gnu::noinline]] bool inverted(const ElementBlock& e, size_t k, double area, double along, double area0,
+                                ElementFailure& failure) {
+  const std::array<int32_t, 4>& nd = e.node[k];
+  std::ostringstream os;
+  os << element_name(e, k) << " turned inside out at node indices " << nd[0] << ", " << nd[1] << ", " << nd[2]
+     << ", " << nd[3] << " (area " << area << " with its normal " << (along < 0.0 ? "reversed" : "lost")
+     << " against the last step; initial area " << area0 << ")";
+  failure.element = e.id[k];
+  failure.message = os.str();
+  return false;
+}
+
+[[gnu::noinline]] bool not_finite(const ElementBlock& e, size_t k, ElementFailure& failure) {
+  const std::array<int32_t, 4>& nd = e.node[k];
+  std::ostringstream os;
+  os << element_name(e, k) << " turned inside out at node indices " << nd[0] << ", " << nd[1] << ", " << nd[2]
+     << ", " << nd[3] << " or was given non-finite positions or velocities: its forces are not finite";
+  failure.element = e.id[k];
+  failure.message = os.str();
+  return false;
+}
+
+// The hourglass mode's shape gamma = h - (h . x) b - (h . y) b of a quad and
+// the rates of its five hourglass modes (membrane x, y, out of plane,
+// bending about x, y).
+struct HourglassRates {
+  double gam[4];
+  double qmx = 0.0, qmy = 0.0, qw = 0.0, qbx = 0.0, qby = 0.0;
+};
+
+[[gnu::always_inline]] inline HourglassRates hourglass_rates(const double* xl, const double* yl,
+                                                             const double* b1, const double* b2,
+                                                             const double* vx, const double* vy,
+                                                             const double* vz, const double* wx,
+                                                             const double* wy) {
+  HourglassRates r;
+  const double hx = xl[0] - xl[1] + xl[2] - xl[3];
+  const double hy = yl[0] - yl[1] + yl[2] - yl[3];
+  for (int i = 0; i < 4; ++i) {
+    r.gam[i] = kHg[i] - hx * b1[i] - hy * b2[i];
+    r.qmx += r.gam[i] * vx[i];
+    r.qmy += r.gam[i] * vy[i];
+    r.qw += r.gam[i] * vz[i];
+    r.qbx += r.gam[i] * wx[i];
+    r.qby += r.gam[i] * wy[i];
+  }
+  return r;
+}
+
+// Stiffness hourglass control (IHQ 4, 5): the five hourglass forces hs grow
+// with the rates, with QM E for the membrane and bending modes and QM k G
+// for the out-of-plane one.
+[[gnu::always_inline]] inline void stiffness_hourglass(double qm_e, double qm_kg, double t, double area,
+                                                       const double* b1, const double* b2, double dt,
+                                                       const HourglassRates& r, double* hs) {
+  double bb = 0.0;
+  for (int i = 0; i < 4; ++i) bb += b1[i] * b1[i] + b2[i] * b2[i];
+  const double cm = qm_e * t * area * bb / 8.0 * dt;
+  const double cwt = qm_kg * t * t * t * bb / 12.0 * dt;
+  const double cb = qm_e * t * t * t * area * bb / 192.0 * dt;
+  hs[0] += cm * r.qmx;
+  hs[1] += cm * r.qmy;
+  hs[2] += cwt * r.qw;
+  hs[3] += cb * r.qbx;
+  hs[4] += cb * r.qby;
+}
+
 }  // namespace
 
 ShellBlock::ShellBlock(ElementBlock elements, const Material& material, ShellSectionParams section,
@@ -289,16 +357,7 @@ bool ShellBlock::add_forces(const Vec3* x, const Vec3* v, const Vec3* w, double 
     // Frame: e3 along x31 x x42; inside out if it turned against last step's.
     const Vec3 nvec = cross(p3 - p1, p4 - p2);
     const double along = nvec.x * tail[kNormal] + nvec.y * tail[kNormal + 1] + nvec.z * tail[kNormal + 2];
-    if (!(along > 0.0)) {
-      std::ostringstream os;
-      os << element_name(e_, k) << " turned inside out at node indices " << nd[0] << ", " << nd[1] << ", "
-         << nd[2] << ", " << nd[3] << " (area " << 0.5 * norm(nvec) << " with its normal "
-         << (along < 0.0 ? "reversed" : "lost") << " against the last step; initial area " << area0_[k]
-         << ")";
-      failure.element = e_.id[k];
-      failure.message = os.str();
-      return false;
-    }
+    if (!(along > 0.0)) return inverted(e_, k, 0.5 * norm(nvec), along, area0_[k], failure);
     const double two_area = std::sqrt(norm2(nvec));
     const double inv_n = 1.0 / two_area;
     const Vec3 e3 = inv_n * nvec;
@@ -396,63 +455,36 @@ bool ShellBlock::add_forces(const Vec3* x, const Vec3* v, const Vec3* w, double 
     // Hourglass control (quads only: a triangle has no hourglass mode).
     double ph = 0.0;
     if (hg_on && !tri) {
-      const double hx = xl[0] - xl[1] + xl[2] - xl[3];
-      const double hy = yl[0] - yl[1] + yl[2] - yl[3];
-      double gam[4];
-      double qmx = 0.0, qmy = 0.0, qw = 0.0, qbx = 0.0, qby = 0.0;
-      for (int i = 0; i < 4; ++i) {
-        gam[i] = kHg[i] - hx * b1[i] - hy * b2[i];
-        qmx += gam[i] * vx[i];
-        qmy += gam[i] * vy[i];
-        qw += gam[i] * vz[i];
-        qbx += gam[i] * wx[i];
-        qby += gam[i] * wy[i];
-      }
+      const HourglassRates r = hourglass_rates(xl, yl, b1, b2, vx, vy, vz, wx, wy);
       double hq[5];
       double* hs = tail + kHgState;
       if (hg_stiff) {
-        double bb = 0.0;
-        for (int i = 0; i < 4; ++i) bb += b1[i] * b1[i] + b2[i] * b2[i];
-        const double cm = qm * E * t * area * bb / 8.0 * dt;
-        const double cwt = qm * kg * t * t * t * bb / 12.0 * dt;
-        const double cb = qm * E * t * t * t * area * bb / 192.0 * dt;
-        hs[0] += cm * qmx;
-        hs[1] += cm * qmy;
-        hs[2] += cwt * qw;
-        hs[3] += cb * qbx;
-        hs[4] += cb * qby;
+        stiffness_hourglass(qm * E, qm * kg, t, area, b1, b2, dt, r, hs);
         for (int j = 0; j < 5; ++j) hq[j] = hs[j];
       } else {
         const double a = hg_visc_[k], ar = a * rot_ratio_[k];
-        hq[0] = a * qmx;
-        hq[1] = a * qmy;
-        hq[2] = a * qw;
-        hq[3] = ar * qbx;
-        hq[4] = ar * qby;
+        hq[0] = a * r.qmx;
+        hq[1] = a * r.qmy;
+        hq[2] = a * r.qw;
+        hq[3] = ar * r.qbx;
+        hq[4] = ar * r.qby;
       }
       for (int i = 0; i < 4; ++i) {
-        fx[i] -= gam[i] * hq[0];
-        fy[i] -= gam[i] * hq[1];
-        fz[i] -= gam[i] * hq[2];
-        mxl[i] -= gam[i] * hq[3];
-        myl[i] -= gam[i] * hq[4];
+        fx[i] -= r.gam[i] * hq[0];
+        fy[i] -= r.gam[i] * hq[1];
+        fz[i] -= r.gam[i] * hq[2];
+        mxl[i] -= r.gam[i] * hq[3];
+        myl[i] -= r.gam[i] * hq[4];
       }
-      ph = -(hq[0] * qmx + hq[1] * qmy + hq[2] * qw + hq[3] * qbx + hq[4] * qby);
+      ph = -(hq[0] * r.qmx + hq[1] * r.qmy + hq[2] * r.qw + hq[3] * r.qbx + hq[4] * r.qby);
     }
     // Power of the element's forces (slots 3 and 4 of a triangle share a
     // node and its velocity, so this counts the node once with their sum).
     double pe = 0.0;
     for (int i = 0; i < 4; ++i)
       pe += fx[i] * vx[i] + fy[i] * vy[i] + fz[i] * vz[i] + mxl[i] * wx[i] + myl[i] * wy[i];
-    if (!std::isfinite(pe + nx + ny + nxy + mx + my + mxy + qx + qy + ph + e1.x + e1.y + e1.z)) {
-      std::ostringstream os;
-      os << element_name(e_, k) << " turned inside out at node indices " << nd[0] << ", " << nd[1] << ", "
-         << nd[2] << ", " << nd[3]
-         << " or was given non-finite positions or velocities: its forces are not finite";
-      failure.element = e_.id[k];
-      failure.message = os.str();
-      return false;
-    }
+    if (!std::isfinite(pe + nx + ny + nxy + mx + my + mxy + qx + qy + ph + e1.x + e1.y + e1.z))
+      return not_finite(e_, k, failure);
     for (int i = 0; i < 4; ++i) {
       f[nd[i]] += fx[i] * e1 + fy[i] * e2 + fz[i] * e3;
       m[nd[i]] += mxl[i] * e1 + myl[i] * e2;
