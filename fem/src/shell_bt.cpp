@@ -125,6 +125,41 @@ void to_global(const Vec3& e1, const Vec3& e2, const Vec3& e3, double sxx, doubl
   return false;
 }
 
+// The membrane forces and moments per unit length of one element: its
+// stresses at the NIP points through the thickness updated by the strain
+// increments (the mid-surface's plus z times the curvature's), and summed.
+struct Resultants {
+  double nx = 0.0, ny = 0.0, nxy = 0.0, mx = 0.0, my = 0.0, mxy = 0.0;
+};
+struct StrainIncrements {
+  double ex, ey, exy;  // of the mid-surface
+  double kx, ky, kxy;  // of the curvature
+};
+
+[[gnu::always_inline]] inline Resultants through_thickness(double* st, int nip, const double* zeta,
+                                                           const double* weight, double t, double c11,
+                                                           double c12, double g, const StrainIncrements& d) {
+  Resultants r;
+  for (int q = 0; q < nip; ++q) {
+    const double z = zeta[q] * t, wq = weight[q] * t;
+    const double ex = d.ex + z * d.kx, ey = d.ey + z * d.ky, exy = d.exy + z * d.kxy;
+    double* s = st + 3 * q;
+    const double sx = s[0] + c11 * ex + c12 * ey;
+    const double sy = s[1] + c12 * ex + c11 * ey;
+    const double sxy = s[2] + g * exy;
+    s[0] = sx;
+    s[1] = sy;
+    s[2] = sxy;
+    r.nx += wq * sx;
+    r.ny += wq * sy;
+    r.nxy += wq * sxy;
+    r.mx += wq * z * sx;
+    r.my += wq * z * sy;
+    r.mxy += wq * z * sxy;
+  }
+  return r;
+}
+
 // The hourglass mode's shape gamma = h - (h . x) b - (h . y) b of a quad and
 // the rates of its five hourglass modes (membrane x, y, out of plane,
 // bending about x, y).
@@ -410,26 +445,10 @@ bool ShellBlock::add_forces(const Vec3* x, const Vec3* v, const Vec3* w, double 
       gyz += b2[i] * vz[i] - cw[i] * wx[i];
     }
     // Through the thickness: stress update and resultants.
-    double nx = 0.0, ny = 0.0, nxy = 0.0, mx = 0.0, my = 0.0, mxy = 0.0;
     const double dmx_dt = dmx * dt, dmy_dt = dmy * dt, dmxy_dt = dmxy * dt;
-    const double kx_dt = kx * dt, ky_dt = ky * dt, kxy_dt = kxy * dt;
-    for (int q = 0; q < nip; ++q) {
-      const double z = zeta_[q] * t, wq = weight_[q] * t;
-      const double ex = dmx_dt + z * kx_dt, ey = dmy_dt + z * ky_dt, exy = dmxy_dt + z * kxy_dt;
-      double* s = st + 3 * q;
-      const double sx = s[0] + c11 * ex + c12 * ey;
-      const double sy = s[1] + c12 * ex + c11 * ey;
-      const double sxy = s[2] + g * exy;
-      s[0] = sx;
-      s[1] = sy;
-      s[2] = sxy;
-      nx += wq * sx;
-      ny += wq * sy;
-      nxy += wq * sxy;
-      mx += wq * z * sx;
-      my += wq * z * sy;
-      mxy += wq * z * sxy;
-    }
+    const Resultants res = through_thickness(st, nip, zeta_, weight_, t, c11, c12, g,
+                                             {dmx_dt, dmy_dt, dmxy_dt, kx * dt, ky * dt, kxy * dt});
+    const double nx = res.nx, ny = res.ny, nxy = res.nxy, mx = res.mx, my = res.my, mxy = res.mxy;
     const double txz = tail[kShear] + kg * gxz * dt;
     const double tyz = tail[kShear + 1] + kg * gyz * dt;
     tail[kShear] = txz;
