@@ -6,12 +6,16 @@
 #
 #   bench/run_peers.sh [SIZES...]      SIZES from 1e4 1e5 1e6 (default: 1e4 1e5)
 #   CASES="settle dense" bench/run_peers.sh 1e5
+#   DEMFEM_BEFORE=/path/to/old/demfem bench/run_peers.sh 1e5
+#                                      also runs an older build in the same run
+#                                      (its rate and ratios in the "before" columns)
 #
 # Needs scripts/install-deps.sh --bench (liggghts, lammps, python3, time) and
 # a Release build in build/ (scripts/build.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 demfem=${DEMFEM:-$root/build/apps/demfem}
+before=${DEMFEM_BEFORE:-}
 work=${BENCH_WORK:-$(mktemp -d /tmp/demfem-bench.XXXXXX)}
 sizes=("$@")
 [[ ${#sizes[@]} -eq 0 ]] && sizes=(1e4 1e5)
@@ -35,7 +39,10 @@ loop_rate() {  # LAMMPS/LIGGGHTS log -> particle-steps/s
   awk '/^Loop time of/ {for (i = 1; i <= NF; i++) {if ($i == "of") t = $(i+1); if ($i == "steps") s = $(i-1); if ($i == "atoms" || $i == "atoms,") n = $(i-1)}} END {printf "%.4e", n * s / t}' "$1"
 }
 
-printf "%-7s %9s %12s %12s %12s %9s %9s %10s %10s %10s\n" case N demfem LAMMPS LIGGGHTS "vs LAMMPS" "vs LIGG." "B/p demfem" "B/p LAMMPS" "B/p LIGG."
+rate_of() { python3 -c "import json,sys; print('%.4e' % json.load(open(sys.argv[1]))['particle_steps_per_second'])" "$1"; }
+printf "%-7s %9s %12s %12s %12s %9s %9s %10s %10s %10s" case N demfem LAMMPS LIGGGHTS "vs LAMMPS" "vs LIGG." "B/p demfem" "B/p LAMMPS" "B/p LIGG."
+[[ -n "$before" ]] && printf " %12s %9s %9s" before "vs LAMMPS" "vs LIGG."
+printf "\n"
 for c in $cases; do
   for size in "${sizes[@]}"; do
     read -r nx ny nz nsteps < <(lattice "$c" "$size")
@@ -43,8 +50,13 @@ for c in $cases; do
     mkdir -p "$d"
     python3 "$root/bench/make_deck.py" "$c" "$nx" "$ny" "$nz" "$nsteps" "$d/$c.k"
     /usr/bin/time -v "$demfem" run "$d/$c.k" -o "$d/demfem" >"$d/demfem.log" 2>"$d/demfem.time"
-    dem=$(python3 -c "import json,sys; print('%.4e' % json.load(open(sys.argv[1]))['particle_steps_per_second'])" "$d/demfem/summary.json")
+    dem=$(rate_of "$d/demfem/summary.json")
     n=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['particles'])" "$d/demfem/summary.json")
+    old=0
+    if [[ -n "$before" ]]; then
+      "$before" run "$d/$c.k" -o "$d/before" >"$d/before.log" 2>&1
+      old=$(rate_of "$d/before/summary.json")
+    fi
     /usr/bin/time -v lmp -in "$root/bench/peers/lammps/in.$c" -var nx "$nx" -var ny "$ny" -var nz "$nz" \
       -var nsteps "$nsteps" -log "$d/lammps.log" -screen none 2>"$d/lammps.time"
     /usr/bin/time -v liggghts -in "$root/bench/peers/liggghts/in.$c" -var nx "$nx" -var ny "$ny" -var nz "$nz" \
@@ -53,7 +65,9 @@ for c in $cases; do
     lig_rate=$(loop_rate "$d/liggghts.log")
     awk -v c="$c" -v n="$n" -v a="$dem" -v b="$lmp_rate" -v g="$lig_rate" \
         -v ma="$(peak_kb "$d/demfem.time")" -v mb="$(peak_kb "$d/lammps.time")" -v mg="$(peak_kb "$d/liggghts.time")" \
-      'BEGIN {printf "%-7s %9d %12.3e %12.3e %12.3e %9.2f %9.2f %10.0f %10.0f %10.0f\n", c, n, a, b, g, a / b, a / g, ma * 1024 / n, mb * 1024 / n, mg * 1024 / n}'
+        -v o="$old" \
+      'BEGIN {printf "%-7s %9d %12.3e %12.3e %12.3e %9.2f %9.2f %10.0f %10.0f %10.0f", c, n, a, b, g, a / b, a / g, ma * 1024 / n, mb * 1024 / n, mg * 1024 / n;
+              if (o > 0) printf " %12.3e %9.2f %9.2f", o, o / b, o / g; printf "\n"}'
   done
 done
 echo "(particle-steps per second on one core, stepping loop only; B/p: peak resident bytes per particle; logs in $work)"

@@ -158,7 +158,6 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       }
       touching[k] = 1;
       ++st.contacts;
-      ContactSprings h{shear + k, on.rolling ? roll + k : nullptr, on.twisting ? twist + k : nullptr};
       ContactForces c;
       if (turns) {
         const Vec3 wj = w[j];
@@ -167,8 +166,8 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
         // angular momentum exactly.
         const double lever_i = ri - 0.5 * in.overlap, lever_j = rj - 0.5 * in.overlap;
         c = evaluate<L>(
-            m, on, in, [&] { return vr - in.vn * in.n - cross(lever_i * wi + lever_j * wj, in.n); }, h, dt,
-            want_energy);
+            m, on, in, [&] { return vr - in.vn * in.n - cross(lever_i * wi + lever_j * wj, in.n); }, shear,
+            roll, twist, k, dt, want_energy);
         Vec3 tj{};
         if (on.tangential) {
           const Vec3 arm = cross(in.n, c.ft);  // torque per unit lever, with a minus sign
@@ -187,7 +186,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
         t[j] += tj;
       } else {
         c = evaluate<L>(
-            m, on, in, [] { return Vec3{}; }, h, dt, want_energy);
+            m, on, in, [] { return Vec3{}; }, shear, roll, twist, k, dt, want_energy);
       }
       fi += c.force;
       f[j] -= c.force;
@@ -244,9 +243,7 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     ++st.contacts;
     auto slip = [&] { return vr - in.vn * nrm - cross(lever * wi, nrm); };
     const ContactForces f =
-        evaluate<L>(m, on, in, slip,
-                    {&wc.shear[c], on.rolling ? &wc.roll[c] : nullptr, on.twisting ? &wc.twist[c] : nullptr},
-                    dt, want_energy);
+        evaluate<L>(m, on, in, slip, wc.shear.data(), wc.roll.data(), wc.twist.data(), c, dt, want_energy);
     if (on.tangential) {
       p.t[i] -= lever * cross(nrm, f.ft);
       if (want_energy) st.elastic_energy += f.energy_t;

@@ -69,8 +69,9 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
       res.roll = it->roll;
     }
   const ContactModel& m = models_[a * surface_of_part_.size() + static_cast<size_t>(k.fem_part)];
+  double twist_off = 0.0;  // a coupling has no twisting resistance
   const ContactForces c = evaluate<L>(
-      m, options_, in, [&] { return vt; }, {&res.shear, &res.roll, nullptr}, dt, false);
+      m, options_, in, [&] { return vt; }, &res.shear, &res.roll, &twist_off, 0, dt, false);
   res.force = c.force;
   res.t_roll = c.m_roll;
   Vec3 torque;

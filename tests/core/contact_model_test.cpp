@@ -39,7 +39,6 @@ ContactInput input() {
 struct History {
   Vec3 shear, roll;
   double twist = 0.0;
-  ContactSprings springs() { return {&shear, &roll, &twist}; }
 };
 
 PairCoefficients coefficients(double fric, double fricr, double frict, double ndamp, double tdamp,
@@ -56,8 +55,7 @@ PairCoefficients coefficients(double fric, double fricr, double frict, double nd
 
 template <NormalLaw L>
 ContactForces call(const ContactModel& m, const ContactOptions& on, History& h, ContactInput in = input()) {
-  return evaluate<L>(
-      m, on, in, [] { return kVt; }, h.springs(), kDt, true);
+  return evaluate<L>(m, on, in, [] { return kVt; }, &h.shear, &h.roll, &h.twist, 0, kDt, true);
 }
 
 void expect_vec(const Vec3& got, const Vec3& want, double tol) {

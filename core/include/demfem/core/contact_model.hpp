@@ -18,6 +18,7 @@
 // The kernels own the geometry (normal, overlap, levers, what moves) and the
 // history arrays; the model owns the forces, torques and elastic energy.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -95,23 +96,20 @@ struct ContactForces {
   double energy_t = 0.0;  // of the tangential spring (energy asked, tangential on)
 };
 
-// The springs of one contact's history, updated in place; each is read
-// only when its sub-model is on (nullptr otherwise).
-struct ContactSprings {
-  Vec3* shear;    // tangential spring
-  Vec3* roll;     // rolling torque spring
-  double* twist;  // twist angle
-};
-
-// Evaluates one contact. `slip()` gives the slip velocity at the contact
-// point, asked only by the tangential sub-model (the kernel knows the
-// levers and what moves). Always inlined into its kernel (the compiler
-// would otherwise call it per contact), so that it is the kernel's own
-// code; allocates nothing.
+// Evaluates contact k and updates its springs in place: shear[k] (the
+// tangential spring), roll[k] (the rolling torque spring), twist[k] (the
+// twist angle), each touched only when its sub-model is on (the arrays of
+// the others may be empty). `slip()` gives the slip velocity at the contact
+// point, asked only by the tangential sub-model (the kernel knows the levers
+// and what moves). Always inlined into its kernel (the compiler would
+// otherwise call it per contact), so that it is the kernel's own code on
+// its own arrays; allocates nothing.
 template <NormalLaw L, class Slip>
 [[gnu::always_inline]] inline ContactForces evaluate(const ContactModel& m, const ContactOptions& on,
-                                                     const ContactInput& in, Slip&& slip, ContactSprings h,
-                                                     double dt, bool energy) {
+                                                     const ContactInput& in, Slip&& slip,
+                                                     Vec3* __restrict shear, Vec3* __restrict roll,
+                                                     double* __restrict twist, size_t k, double dt,
+                                                     bool energy) {
   ContactForces out;
   law::SpringDashpots sd;
   double sqrt_rd = 0.0;  // sqrt(R* d): Hertz's contact radius (twisting's lever)
@@ -130,13 +128,13 @@ template <NormalLaw L, class Slip>
   if (on.capillary) fn_total -= m.cohesion_at_contact(in.r_i, in.r_j);
   out.force = fn_total * in.n;
   if (on.tangential) {
-    out.ft = law::tangential_force(*h.shear, in.n, slip(), sd.kt, sd.gt, m.mu, fn, dt);
+    out.ft = law::tangential_force(shear[k], in.n, slip(), sd.kt, sd.gt, m.mu, fn, dt);
     out.force += out.ft;
-    if (energy) out.energy_t = 0.5 * sd.kt * norm2(*h.shear);
+    if (energy) out.energy_t = 0.5 * sd.kt * norm2(shear[k]);
   }
-  if (on.rolling) out.m_roll = law::rolling_torque(*h.roll, in.n, in.w_rel, sd.kn, m.mu_r, in.r_eff, fn, dt);
+  if (on.rolling) out.m_roll = law::rolling_torque(roll[k], in.n, in.w_rel, sd.kn, m.mu_r, in.r_eff, fn, dt);
   if (on.twisting)
-    out.m_twist = law::twisting_torque(*h.twist, dot(in.w_rel, in.n), sd.kt, sd.gt, sqrt_rd, m.frict, fn, dt);
+    out.m_twist = law::twisting_torque(twist[k], dot(in.w_rel, in.n), sd.kt, sd.gt, sqrt_rd, m.frict, fn, dt);
   return out;
 }
 
