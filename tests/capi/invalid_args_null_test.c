@@ -45,6 +45,7 @@ static void def_inits(void) {
   CHECK_DEF_INIT(demfem_material_def, demfem_material_def_init);
   CHECK_DEF_INIT(demfem_part_def, demfem_part_def_init);
   CHECK_DEF_INIT(demfem_contact_def, demfem_contact_def_init);
+  CHECK_DEF_INIT(demfem_contact_pair_def, demfem_contact_pair_def_init);
   CHECK_DEF_INIT(demfem_control_def, demfem_control_def_init);
   CHECK_DEF_INIT(demfem_wall_def, demfem_wall_def_init);
   CHECK_DEF_INIT(demfem_fe_part_def, demfem_fe_part_def_init);
@@ -97,6 +98,7 @@ static void null_world(void) {
   demfem_material_def mat = valid_material();
   demfem_part_def part;
   demfem_contact_def contact;
+  demfem_contact_pair_def pair;
   demfem_control_def control = valid_control();
   demfem_wall_def wall = valid_wall();
   demfem_fe_part_def fe = valid_fe_part();
@@ -116,6 +118,7 @@ static void null_world(void) {
   demfem_part_def_default(&part);
   part.material = 1;
   demfem_contact_def_default(&contact);
+  demfem_contact_pair_def_default(&pair);
   demfem_coupling_def_default(&coupling);
   coupling.surface = 1;
   memset(&stats, 0, sizeof stats);
@@ -128,6 +131,7 @@ static void null_world(void) {
   REFUSED(demfem_part_add(NULL, &part, &id), IA);
   REFUSED(demfem_particles_add(NULL, 1, 1, sphere_x, sphere_r, NULL, NULL), IA);
   REFUSED(demfem_contact_set(NULL, &contact), IA);
+  REFUSED(demfem_contact_pair_add(NULL, &pair), IA);
   REFUSED(demfem_control_set(NULL, &control), IA);
   REFUSED(demfem_body_load_add(NULL, 2, 0, 1.0), IA);
   REFUSED(demfem_domain_set(NULL, &domain), IA);

@@ -13,6 +13,7 @@ static void running_refusals(demfem_world* w, const entities* e) {
   demfem_material_def mat = valid_material();
   demfem_part_def part;
   demfem_contact_def contact;
+  demfem_contact_pair_def pair;
   demfem_control_def control = valid_control();
   demfem_wall_def wall = valid_wall();
   demfem_fe_part_def fe = valid_fe_part();
@@ -40,6 +41,7 @@ static void running_refusals(demfem_world* w, const entities* e) {
   demfem_part_def_default(&part);
   part.material = e->material;
   demfem_contact_def_default(&contact);
+  demfem_contact_pair_def_default(&pair);
   demfem_coupling_def_default(&coupling);
   coupling.spheres = e->part;
   coupling.surface = e->fe_part;
@@ -49,6 +51,7 @@ static void running_refusals(demfem_world* w, const entities* e) {
   REFUSED(demfem_part_add(w, &part, &id), WP);
   REFUSED(demfem_particles_add(w, e->part, 1, new_x, sphere_r, NULL, NULL), WP);
   REFUSED(demfem_contact_set(w, &contact), WP);
+  REFUSED(demfem_contact_pair_add(w, &pair), WP);
   REFUSED(demfem_control_set(w, &control), WP);
   REFUSED(demfem_body_load_add(w, 2, 0, 1.0), WP);
   REFUSED(demfem_domain_set(w, &domain), WP);
