@@ -42,8 +42,10 @@ void fail_field(const FieldCheck& e) {
   if (!e) return;
   // The keyword fields whose C name is not their lower-case spelling.
   static const std::map<std::string, std::string> renamed = {
-      {"RO", "density"}, {"E", "youngs"},      {"PR", "poisson"},      {"VOL", "capvol"},
-      {"ANG", "capang"}, {"CAP", "capillary"}, {"ENDTIM", "end_time"}, {"DT", "death"}};
+      {"RO", "density"},    {"E", "youngs"},        {"PR", "poisson"}, {"VOL", "capvol"}, {"ANG", "capang"},
+      {"CAP", "capillary"}, {"ENDTIM", "end_time"}, {"DT", "death"},   {"XC", "centre"},  {"XL", "length_x"},
+      {"YL", "length_y"},   {"RMASS", "mass_rate"}, {"RMIN", "r_min"}, {"RMAX", "r_max"}, {"VX", "velocity"},
+      {"TBEG", "t_begin"},  {"TEND", "t_end"}};
   const auto it = renamed.find(e->field);
   fail(DEMFEM_STATUS_INVALID_ARGUMENT,
        "def->" + (it != renamed.end() ? it->second : c_field_name(e->field)) + " " + e->rule);

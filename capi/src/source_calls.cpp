@@ -44,18 +44,6 @@ demfem_status demfem_injection_add(demfem_world* c_world, const demfem_injection
     Injection in;
     in.part =
         static_cast<int32_t>(index_of(world, d.part, Kind::Part, world->model.dem.parts.size(), "def->part"));
-    need_finite_vec(d.centre, 1, "def->centre");
-    need_finite_vec(d.velocity, 1, "def->velocity");
-    need_positive(d.mass_rate, "def->mass_rate");
-    need_positive(d.r_min, "def->r_min");
-    if (!(d.r_max >= d.r_min) || !std::isfinite(d.r_max))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->r_max must not be below def->r_min");
-    if (!(d.length_x >= 2.0 * d.r_max) || !(d.length_y >= 2.0 * d.r_max) || !std::isfinite(d.length_x) ||
-        !std::isfinite(d.length_y))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->length_x and def->length_y must hold a sphere of r_max");
-    need_finite(d.t_begin, "def->t_begin");
-    if (!(d.t_end >= d.t_begin))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->t_end must not precede def->t_begin");
     if (d.radii != DEMFEM_RADII_UNIFORM && d.radii != DEMFEM_RADII_GAUSSIAN)
       fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->radii must be a DEMFEM_RADII_*");
     if (d.seed < 0) fail(DEMFEM_STATUS_INVALID_ARGUMENT, "def->seed must not be negative");
@@ -70,6 +58,7 @@ demfem_status demfem_injection_add(demfem_world* c_world, const demfem_injection
     in.t_end = d.t_end;
     in.radii = d.radii == DEMFEM_RADII_GAUSSIAN ? Injection::Radii::Gaussian : Injection::Radii::Uniform;
     in.seed = static_cast<uint64_t>(d.seed);
+    fail_field(in.check());
     world->model.dem.injections.push_back(in);
     *injection = make_id(world, Kind::Injection, world->model.dem.injections.size() - 1);
   });

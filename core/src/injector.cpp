@@ -21,14 +21,9 @@ Injector::Injector(const Model& model, size_t index, const Loading& loading)
   const std::string what = "*DEFINE_DE_INJECTION " + std::to_string(index + 1) + ": ";
   auto invalid = [&](const std::string& msg) { throw Error(Status::InvalidInput, what + msg); };
   if (in.part < 0 || in.part >= static_cast<int32_t>(model.parts.size())) invalid("PID is not a sphere part");
-  if (!(in.r_min > 0.0) || !(in.r_max >= in.r_min) || !std::isfinite(in.r_max))
-    invalid("the radii must satisfy 0 < RMIN <= RMAX");
-  if (!(in.mass_rate >= 0.0) || !std::isfinite(in.mass_rate)) invalid("RMASS must not be negative");
-  if (!(in.length_x >= 2.0 * in.r_max) || !(in.length_y >= 2.0 * in.r_max) || !std::isfinite(in.length_x) ||
-      !std::isfinite(in.length_y))
-    invalid("the rectangle XL x YL must be at least a largest sphere's diameter 2 RMAX wide");
-  if (!finite(in.centre) || !finite(in.velocity)) invalid("the centre and the velocity must be finite");
-  if (!(in.t_end >= in.t_begin)) invalid("TEND must not precede TBEG");
+  if (FieldCheck e = in.check())
+    invalid((e->field == "RMIN" || e->field == "RMAX" ? "the radii must satisfy 0 < RMIN <= RMAX: " : "") +
+            e->field + " " + e->rule);
   const Part& part = model.parts[static_cast<size_t>(in.part)];
   density_ = model.materials[static_cast<size_t>(part.material)].density;
   // Events four times per the time the spheres need to clear their own

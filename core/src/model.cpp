@@ -38,6 +38,20 @@ FieldCheck DePair::check() const {
   return cor ? restitution(*cor) : std::nullopt;
 }
 
+FieldCheck Injection::check() const {
+  if (!finite(centre)) return FieldError{"XC", "(and YC, ZC) must be finite"};
+  if (FieldCheck e = rule::first({rule::positive("XL", length_x), rule::positive("YL", length_y),
+                                  rule::positive("RMASS", mass_rate), rule::positive("RMIN", r_min)}))
+    return e;
+  if (!(r_max >= r_min) || !std::isfinite(r_max)) return FieldError{"RMAX", "must not be below RMIN"};
+  if (2.0 * r_max > length_x || 2.0 * r_max > length_y)
+    return FieldError{"RMAX", "is too large: a sphere of radius RMAX does not fit in the XL x YL rectangle"};
+  if (!finite(velocity)) return FieldError{"VX", "(and VY, VZ) must be finite"};
+  if (!std::isfinite(t_begin)) return FieldError{"TBEG", "must be finite"};
+  if (!(t_end >= t_begin)) return FieldError{"TEND", "must not precede TBEG"};
+  return std::nullopt;
+}
+
 PairCoefficients Model::pair_coefficients(int32_t a, int32_t b) const {
   PairCoefficients c;
   double cor = de.cor;

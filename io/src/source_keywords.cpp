@@ -56,7 +56,6 @@ void SourceKeywords::injection(const KeywordBlock& b, size_t first) {
     fail(at(first),
          "field CID (a local coordinate system) is not supported: the rectangle lies in the global "
          "x-y plane; leave CID 0");
-  if (!(in.length_x > 0.0) || !(in.length_y > 0.0)) fail(at(first), "fields XL and YL must be positive");
   const Where w2 = at(first + 1);
   const CardFields f2(b.cards[first + 1], kInjection2, w2);
   in.mass_rate = f2.real(0);
@@ -65,12 +64,7 @@ void SourceKeywords::injection(const KeywordBlock& b, size_t first) {
   in.velocity = {f2.real(3), f2.real(4), f2.real(5)};
   in.t_begin = f2.real(6, 0.0);
   in.t_end = f2.blank(7) ? 1e20 : f2.real(7);
-  if (!(in.mass_rate > 0.0)) fail(w2, "field RMASS (the mass flow rate) must be positive");
-  if (!(in.r_min > 0.0)) fail(w2, "field RMIN must be positive");
-  if (!(in.r_max >= in.r_min)) fail(w2, "field RMAX must not be below RMIN");
-  if (!(in.t_end >= in.t_begin)) fail(w2, "field TEND must not precede TBEG");
-  if (2.0 * in.r_max > in.length_x || 2.0 * in.r_max > in.length_y)
-    fail(w2, "a sphere of radius RMAX does not fit in the XL x YL rectangle");
+  if (FieldCheck e = in.check()) check(Injection::on_card1(e->field) ? at(first) : w2, e);
   if (b.cards.size() > first + 2) {
     const Where w3 = at(first + 2);
     const CardFields f3(b.cards[first + 2], kInjection3, w3);

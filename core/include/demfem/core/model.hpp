@@ -93,6 +93,13 @@ struct Injection {
   // standard deviation (RMAX - RMIN) / 6, truncated to [RMIN, RMAX].
   Radii radii = Radii::Uniform;
   uint64_t seed = 1;  // of the injection's own random stream (a demfem field)
+  // XC, YC, ZC and VX, VY, VZ finite; XL, YL, RMASS, RMIN positive; RMAX not
+  // below RMIN; a sphere of RMAX fits the rectangle; TEND not before TBEG.
+  FieldCheck check() const;
+  // The fields of card 1 (XC ... YL): the rest are on card 2.
+  static bool on_card1(const std::string& field) {
+    return field == "XC" || field == "YC" || field == "ZC" || field == "XL" || field == "YL";
+  }
 };
 
 // *DEFINE_DE_ACTIVE_REGION of TYPE 1 (a *DEFINE_BOX, widened by the margins
