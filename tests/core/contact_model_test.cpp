@@ -55,7 +55,8 @@ PairCoefficients coefficients(double fric, double fricr, double frict, double nd
 
 template <NormalLaw L>
 ContactForces call(const ContactModel& m, const ContactOptions& on, History& h, ContactInput in = input()) {
-  return evaluate<L>(m, on, in, [] { return kVt; }, &h.shear, &h.roll, &h.twist, 0, kDt, true);
+  return evaluate<L>(
+      m, on, in, [] { return kVt; }, &h.shear, &h.roll, &h.twist, 0, kDt, true);
 }
 
 void expect_vec(const Vec3& got, const Vec3& want, double tol) {

@@ -75,7 +75,8 @@ class NeighbourList {
   };
   Live save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new) const;
   // The history arrays of the new rows, with the live contacts' springs.
-  void restore_history(const Live& live, const std::vector<uint32_t>& rows, const std::vector<uint32_t>& partners);
+  void restore_history(const Live& live, const std::vector<uint32_t>& rows,
+                       const std::vector<uint32_t>& partners);
   void release();
 };
 
