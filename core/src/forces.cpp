@@ -36,30 +36,29 @@ ContactParameters ContactParameters::from(const Model& model) {
         m.capvol = de.capvol;
         m.capang = de.capang;
       }
-      cp.tangential |= m.mu > 0.0;
-      cp.rolling |= m.mu_r > 0.0;
-      cp.twisting |= m.frict > 0.0;
+      cp.options.tangential |= m.mu > 0.0;
+      cp.options.rolling |= m.mu_r > 0.0;
+      cp.options.twisting |= m.frict > 0.0;
     }
     // Walls: the global coefficients with the wall's own friction (>= 1: no sliding).
     for (const PlanarWall& w : model.walls) {
       PairCoefficients c = global;
       c.fric = w.fric >= 1.0 ? std::numeric_limits<double>::infinity() : w.fric;
       cp.wall.push_back(make_contact_model(c, de.normk, de.sheark, cp.wall_y[a], wall_g));
-      cp.tangential |= w.fric > 0.0;
+      cp.options.tangential |= w.fric > 0.0;
     }
   }
   // The walls use the global rolling and twisting coefficients even when
   // every pair of parts has its own.
-  cp.tangential |= de.tangential();
-  cp.rolling |= de.rolling();
-  cp.twisting |= de.twisting();
-  cp.capillary = de.capillary();
-  cp.options = {cp.tangential, cp.rolling, cp.twisting, cp.capillary};
+  cp.options.tangential |= de.tangential();
+  cp.options.rolling |= de.rolling();
+  cp.options.twisting |= de.twisting();
+  cp.options.capillary = de.capillary();
   return cp;
 }
 
 double ContactParameters::capillary_reach(double r_max) const {
-  if (!capillary || pair.empty()) return 0.0;
+  if (!options.capillary || pair.empty()) return 0.0;
   const ContactModel& m = pair[0];
   return law::capillary(r_max, r_max, m.gamma, m.capvol, m.capang).rupture;
 }

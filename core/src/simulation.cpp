@@ -23,7 +23,7 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
     : model_(std::move(model)), loading_(std::move(loading)), time_control_(time), p_(std::move(particles)) {
   validate();
   cp_ = ContactParameters::from(model_);
-  rotations_ = cp_.tangential || cp_.rolling || cp_.twisting;
+  rotations_ = cp_.options.tangential || cp_.options.rolling || cp_.options.twisting;
   for (size_t k = 0; k < model_.injections.size(); ++k) injectors_.emplace_back(model_, k, loading_);
   if (!model_.bonds.empty()) {
     bonds_.form(model_, p_);
@@ -46,8 +46,8 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   r_min_ = rmin;
   nl_.skin = model_.skin_fraction * 2.0 * rmin;
   nl_.extra_range = cp_.capillary_reach(rmax);
-  nl_.history.rolling = wc_.rolling = cp_.rolling;
-  nl_.history.twisting = wc_.twisting = cp_.twisting;
+  nl_.history.rolling = wc_.rolling = cp_.options.rolling;
+  nl_.history.twisting = wc_.twisting = cp_.options.twisting;
   half_skin_ = 0.5 * nl_.skin;
   for (int k = 0; k < 3; ++k) {
     const bool open = !model_.domain.bounded || model_.domain.periodic[k];

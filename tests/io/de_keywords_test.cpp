@@ -100,7 +100,7 @@ TEST(DeckDePair, FieldsLandInTheModelAndBlanksKeepTheGlobalValues) {
   EXPECT_EQ(cp.pair_model(0, 0).mu, 0.3);
   EXPECT_EQ(cp.pair_model(2, 2).mu_r, 0.02);
   EXPECT_EQ(cp.pair_model(0, 1).linear.ndamp, 0.5);
-  EXPECT_TRUE(cp.rolling && cp.twisting && cp.tangential);
+  EXPECT_TRUE(cp.options.rolling && cp.options.twisting && cp.options.tangential);
 }
 
 TEST(DeckDePair, ASubModelThatOnePairTurnsOnRunsForEveryPair) {
@@ -111,7 +111,7 @@ TEST(DeckDePair, ASubModelThatOnePairTurnsOnRunsForEveryPair) {
   l.push_back("*DEMFEM_DE_PAIR");
   l.push_back("1,1,,0.05");
   const ContactParameters cp = ContactParameters::from(parse_deck(join(l), "pairs.k").dem);
-  EXPECT_TRUE(cp.rolling);
+  EXPECT_TRUE(cp.options.rolling);
   EXPECT_EQ(cp.pair_model(0, 0).mu_r, 0.05);
   EXPECT_EQ(cp.pair_model(0, 1).mu_r, 0.0);
 }

@@ -32,7 +32,6 @@ struct ContactParameters {
   // The sub-models the sphere-sphere kernel runs: those of any pair (and
   // the tangential spring when a wall has friction).
   ContactOptions options;
-  bool tangential = false, rolling = false, twisting = false, capillary = false;  // = options
 
   static ContactParameters from(const Model& model);
   const ContactModel& pair_model(int32_t a, int32_t b) const { return pair[size_t(a) * parts + b]; }
