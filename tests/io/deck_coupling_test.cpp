@@ -1,5 +1,5 @@
 // Checks *DEFINE_DE_TO_SURFACE_COUPLING (io/src/coupling_keywords.cpp): each
-// field lands in Deck::couplings, the sets, parts and curves are resolved,
+// field lands in WorldModel::couplings, the sets, parts and curves are resolved,
 // and the errors name file, line, keyword and field.
 #include <gtest/gtest.h>
 
