@@ -7,6 +7,7 @@ add_library(demfem_core
   src/wall_contacts.cpp
   src/forces.cpp
   src/time_step.cpp
+  src/overlaps.cpp
   src/simulation.cpp
   src/injector.cpp
   src/bonds.cpp

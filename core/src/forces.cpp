@@ -1,5 +1,6 @@
 #include "demfem/core/forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -138,13 +139,16 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
         }
         continue;
       }
-      const double dist = std::sqrt(r2);
+      // Centres that coincide (0/0) give a zero normal and force, not a
+      // NaN; the guard below stops the run there.
+      const double dist = std::max(std::sqrt(r2), 1e-12 * rsum);
       // one division for 1/dist, m* = 1/(1/m_i + 1/m_j) and R*
       const double im_sum = imi + inv_mass[j];
       const double inv = 1.0 / (dist * im_sum * rsum);
       ContactInput in;
       in.n = (im_sum * rsum * inv) * d;
       in.overlap = rsum - dist;
+      st.deep = std::max(st.deep, in.overlap - kDeepOverlap * std::min(ri, rj));
       in.m_eff = dist * rsum * inv;
       in.r_eff = ri * rj * dist * im_sum * inv;
       const Vec3 vr = vi - v[j];
@@ -209,6 +213,7 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     const double ri = p.radius[i];
     const double s = dot(p.x[i] - wall.point, nrm);
     const double overlap = ri - s;
+    st.deep = std::max(st.deep, overlap - kDeepOverlap * ri);
     if (overlap <= 0.0) {
       if (wc.touching[c]) {
         wc.touching[c] = 0;

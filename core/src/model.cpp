@@ -28,6 +28,8 @@ FieldCheck DeControl::check() const {
     if (FieldCheck e = rule::first({rule::positive("GAMMA", gamma), rule::positive("VOL", capvol)})) return e;
     if (!(capang >= 0.0 && capang < 90.0)) return FieldError{"ANG", "must lie in [0, 90) degrees"};
   }
+  if (!(pentol > 0.0 && pentol <= 1.0)) return FieldError{"PENTOL", "must lie in (0, 1]"};
+  if (penchk != 0 && penchk != 1) return FieldError{"PENCHK", "must be 0 or 1"};
   return restitution(cor);
 }
 

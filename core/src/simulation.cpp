@@ -83,6 +83,7 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   }
   for (size_t i = 0; i < p_.size(); ++i) p_.f[i] = p_.t[i] = {};
   compute_forces(true);
+  check_initial_overlaps();
 }
 
 void Simulation::validate() const {
@@ -123,6 +124,10 @@ void Simulation::validate() const {
       throw Error(Status::InvalidInput, node(id) + ": inertia must be positive and finite");
     if (!finite(p_.x[i]) || !finite(p_.v[i]) || !finite(p_.w[i]))
       throw Error(Status::InvalidInput, node(id) + ": position or velocity is not finite");
+    // Its energy must be a number too (a velocity of 1e200 squares to inf).
+    if (!std::isfinite(p_.mass(i) * norm2(p_.v[i]) + p_.inertia(i) * norm2(p_.w[i])))
+      throw Error(Status::InvalidInput,
+                  node(id) + ": its kinetic energy overflows (velocity or mass too large)");
     if (p_.part[i] < 0 || p_.part[i] >= static_cast<int>(model_.parts.size()))
       throw Error(Status::InvalidInput, node(id) + ": unknown part");
     for (size_t w = 0; w < model_.walls.size(); ++w)
@@ -243,6 +248,7 @@ Status Simulation::step(bool energy) {
   const double* __restrict ii = p_.inv_inertia.data();
   const Vec3 lo = keep_lo_, hi = keep_hi_;
   double vmax2 = 0.0;
+  bool non_finite = false;  // std::max drops a NaN: this flag keeps it
   bool outside = false;
   // One pass: kick, drift, clear the force for the next evaluation, and
   // note spheres that left the domain (lo/hi are +-inf along open axes).
@@ -255,7 +261,9 @@ Status Simulation::step(bool energy) {
       w[i] += (kick * ii[i]) * t[i];
       x[i] += dt_ * v[i];
       f[i] = t[i] = {};
-      vmax2 = std::max(vmax2, norm2(v[i]));
+      const double v2 = norm2(v[i]);
+      vmax2 = std::max(vmax2, v2);
+      non_finite |= !(v2 <= std::numeric_limits<double>::max());
       outside |= left(x[i]);
     }
   } else {
@@ -263,15 +271,16 @@ Status Simulation::step(bool energy) {
       v[i] += kick * (im[i] * f[i] + g);
       x[i] += dt_ * v[i];
       f[i] = {};
-      vmax2 = std::max(vmax2, norm2(v[i]));
+      const double v2 = norm2(v[i]);
+      vmax2 = std::max(vmax2, v2);
+      non_finite |= !(v2 <= std::numeric_limits<double>::max());
       outside |= left(x[i]);
     }
   }
   started_ = true;
-  // NaN compares false: a non-finite velocity fails this test too.
-  if (!(vmax2 <= std::numeric_limits<double>::max())) {
+  if (non_finite) {
     for (size_t i = 0; i < n; ++i)
-      if (!finite(x[i]) || !finite(v[i])) {
+      if (!finite(x[i]) || !(norm2(v[i]) <= std::numeric_limits<double>::max())) {
         std::ostringstream os;
         os << "node " << p_.id[i] << " has a non-finite position or velocity at step " << steps_ + 1
            << ", time " << time_ << " (the time step " << dt_ << " may be too large)";
@@ -300,8 +309,38 @@ Status Simulation::step(bool energy) {
   time_ += dt_;
   ++steps_;
   compute_forces(energy);
+  if (last_.deep > 0.0 || last_wall_.deep > 0.0) return fail(Status::NonFiniteState, deep_overlap_message());
   locked_ = false;
   return Status::Ok;
+}
+
+std::string Simulation::deep_overlap_message() const {
+  const OverlapReport r = find_overlaps(p_, nl_, wc_, model_.walls, kDeepOverlap);
+  double vmax = 0.0;
+  for (size_t i = 0; i < p_.size(); ++i) vmax = std::max(vmax, norm(p_.v[i]));
+  std::ostringstream os;
+  os << describe(r.worst) << " at step " << steps_ << ", time " << time_
+     << ": deeper than any contact law models. Likely causes: a time step too large for the stiffness (dt "
+     << dt_ << "), a sphere driven through another or through a wall (the fastest moves at " << vmax
+     << "), or spheres placed inside each other";
+  return os.str();
+}
+
+void Simulation::check_initial_overlaps() {
+  const OverlapReport r = find_overlaps(p_, nl_, wc_, model_.walls, model_.de.pentol);
+  if (r.count == 0) return;
+  std::ostringstream os;
+  os << r.count << " initial overlap" << (r.count > 1 ? "s" : "")
+     << " deeper than PENTOL = " << 100.0 * model_.de.pentol
+     << " % of the smaller radius; the deepest: " << describe(r.worst);
+  if (model_.de.penchk == 1 || r.worst.ratio > kDeepOverlap)
+    throw Error(Status::InvalidInput,
+                os.str() + (model_.de.penchk == 1
+                                ? " (refused: PENCHK = 1 in *DEMFEM_DE_MODEL)"
+                                : " (refused: a sphere whose centre lies inside another is never run; move "
+                                  "the spheres apart)"));
+  warnings_.push_back(os.str() +
+                      " (they push apart at the first step; PENCHK = 1 in *DEMFEM_DE_MODEL refuses them)");
 }
 
 bool Simulation::inject() {
@@ -358,6 +397,10 @@ Status Simulation::refresh() {
     return fail(Status::OutOfMemory, std::string("neighbour list rebuild failed: ") + e.what());
   }
   compute_forces(false);
+  if (last_.deep > 0.0 || last_wall_.deep > 0.0)
+    return fail(Status::InvalidArgument,
+                "the positions written put spheres inside each other or a wall: " +
+                    describe(find_overlaps(p_, nl_, wc_, model_.walls, kDeepOverlap).worst));
   return Status::Ok;
 }
 
@@ -382,6 +425,13 @@ void Simulation::synchronous_velocities(size_t first, size_t count, Vec3* v, Vec
     v[k] = synchronous_v(first + k);
     w[k] = synchronous_w(first + k);
   }
+}
+
+bool Simulation::state_finite() const {
+  for (size_t i = 0; i < p_.size(); ++i)
+    if (!finite(p_.x[i]) || !finite(p_.v[i]) || !finite(p_.w[i]) || !finite(p_.f[i])) return false;
+  const Energies e = energies();
+  return std::isfinite(e.kinetic + e.rotational + e.elastic);
 }
 
 Energies Simulation::energies() const {

@@ -14,7 +14,8 @@ const Layout kSphere = {{"NID", 8}, {"PID", 8}, {"MASS", 16}, {"INERTIA", 16}, {
 const Layout kDe1 = {{"NDAMP", 10}, {"TDAMP", 10},  {"FRIC", 10}, {"FRICR", 10},
                      {"NORMK", 10}, {"SHEARK", 10}, {"CAP", 10},  {"MXNSC", 10}};
 const Layout kDe2 = {{"GAMMA", 10}, {"VOL", 10}, {"ANG", 10}};
-const Layout kDeModel = {{"MODEL", 10}, {"COR", 10}, {"FRICT", 10}, {"SKIN", 10}};
+const Layout kDeModel = {{"MODEL", 10}, {"COR", 10},    {"FRICT", 10},
+                         {"SKIN", 10},  {"PENTOL", 10}, {"PENCHK", 10}};
 const Layout kDePair = {{"PIDI", 10},  {"PIDJ", 10}, {"FRIC", 10},  {"FRICR", 10},
                         {"FRICT", 10}, {"COR", 10},  {"NDAMP", 10}, {"TDAMP", 10}};
 const Layout kWall1 = {{"NSID", 10},  {"NSIDEX", 10}, {"BOXID", 10}, {"OFFSET", 10},
@@ -110,6 +111,9 @@ void DeKeywords::de_model(const KeywordBlock& b) {
   de.law = law == 1 ? NormalLaw::Hertz : NormalLaw::Linear;
   de.cor = f.real(1, 1.0);
   de.frict = f.real(2, 0.0);
+  const double pentol = f.real(4, 0.0);
+  de.pentol = pentol == 0.0 ? 0.01 : pentol;  // 0 or blank: the default
+  de.penchk = static_cast<int>(std::clamp<int64_t>(f.integer(5, 0), -1, 2));
   check(w, de.check());
   const double skin = f.real(3, 0.0);
   if (skin < 0.0 || !std::isfinite(skin)) fail(w, "field SKIN must not be negative (0 or blank: 0.2)");

@@ -200,7 +200,10 @@ TEST_F(RunCase, BlowUpEndsWithErrorNamingTheNode) {
   const Summary s = run_case(parse_deck(kBlowUpDeck, "blow.k"), {dir.string(), false, nullptr});
   EXPECT_EQ(s.status, "error");
   EXPECT_TRUE(contains(s.message, "node 77")) << s.message;
-  EXPECT_TRUE(contains(s.message, "non-finite")) << s.message;
+  // The guard stops it when the sphere's centre crosses the wall, before
+  // its state turns non-finite.
+  EXPECT_EQ(s.code, Status::NonFiniteState);
+  EXPECT_TRUE(contains(s.message, "*RIGIDWALL_PLANAR")) << s.message;
   EXPECT_LT(s.end_time, 100.0);  // long before ENDTIM = 1000
   const std::string json = slurp(dir / "summary.json");
   EXPECT_EQ(json_value(json, "status"), "\"error\"");

@@ -5,11 +5,13 @@
 // sub-models are flags of the call, hoisted out of the loop: no virtual call
 // and no branch on the law per contact.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "demfem/core/contact_model.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/neighbour_list.hpp"
+#include "demfem/core/overlaps.hpp"
 #include "demfem/core/particles.hpp"
 #include "demfem/core/wall_contacts.hpp"
 
@@ -43,6 +45,9 @@ struct ForceStats {
   int64_t contacts = 0;         // touching pairs
   int64_t bridges = 0;          // capillary bridges between separated spheres
   double elastic_energy = 0.0;  // stored in the springs (only when asked)
+  // max over the contacts of depth - kDeepOverlap * (the smaller radius):
+  // positive when one is deeper than the blow-up guard allows (-inf: none).
+  double deep = -std::numeric_limits<double>::infinity();
 };
 
 ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy);

@@ -32,6 +32,10 @@ struct DeControl {
   NormalLaw law = NormalLaw::Linear;
   double cor = 1.0;    // coefficient of restitution (Hertz)
   double frict = 0.0;  // twisting friction (torque limit FRICT * a * |Fn|)
+  // Initial overlaps deeper than PENTOL of the smaller radius are reported
+  // at set-up: a warning (PENCHK = 0) or a refusal (PENCHK = 1).
+  double pentol = 0.01;
+  int penchk = 0;
 
   bool tangential() const { return fric > 0.0; }
   bool rolling() const { return fricr > 0.0; }
@@ -40,7 +44,7 @@ struct DeControl {
   bool rotations() const { return tangential() || rolling() || twisting(); }
   // NDAMP, TDAMP in [0, 1]; FRIC, FRICR, FRICT, SHEARK not negative; NORMK
   // non-zero; COR in (0, 1]; CAP 0 or 1, and with CAP = 1 GAMMA and VOL
-  // positive, ANG in [0, 90) degrees.
+  // positive, ANG in [0, 90) degrees; PENTOL in (0, 1], PENCHK 0 or 1.
   FieldCheck check() const;
 };
 

@@ -108,8 +108,13 @@ class Simulation {
     return true;
   }
   bool locked() const { return locked_; }
+  // What the set-up found worth a word (initial overlaps deeper than PENTOL).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   const std::string& last_error() const { return error_; }
 
+  // Whether positions, velocities and energies are all finite (what is
+  // worth writing out after a failure).
+  bool state_finite() const;
   // From the synchronous velocities.
   Energies energies() const;
   Vec3 linear_momentum() const;
@@ -121,6 +126,11 @@ class Simulation {
   bool inject();  // the injections' spheres of this step; true if any
   void compute_forces(bool energy);
   Status fail(Status s, std::string msg);
+  // The blow-up guard: a contact deeper than kDeepOverlap of the radius.
+  std::string deep_overlap_message() const;
+  // Warns about (or refuses, with PENCHK = 1 or beyond kDeepOverlap) the
+  // overlaps deeper than PENTOL at the start.
+  void check_initial_overlaps();
 
   Model model_;
   Loading loading_;
@@ -154,6 +164,7 @@ class Simulation {
   bool rotations_ = true;
   bool locked_ = false;
   std::string error_;
+  std::vector<std::string> warnings_;
   double r_min_ = 0.0;  // smallest radius: the cell of the spatial sort
   Vec3 synchronous_v(size_t i) const;
   Vec3 synchronous_w(size_t i) const;
