@@ -158,7 +158,7 @@ class DeckBuilder : public KeywordSink {
         bonds_(file) {}
 
   world::WorldModel build(std::istream& in) {
-    read_keywords(in, *this);
+    read_keywords(in, *this, file_);
     return finish();
   }
 

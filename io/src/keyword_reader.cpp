@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <istream>
+#include <limits>
 
 namespace demfem::io {
 namespace {
@@ -17,23 +18,78 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a));
 }
 
-// strtod, plus Fortran's exponent without 'e' ("1.5-3" = 1.5e-3), which
-// LS-DYNA accepts.
+// A number as a deck writes it: [sign] digits [. digits] [exponent], the
+// exponent e/E/d/D [sign] digits or, Fortran's way, a bare sign and digits
+// ("1.5-3" = 1.5e-3), which LS-DYNA accepts. Nothing else: strtod alone
+// would also take "0x10" (16), "inf", "nan" and "1e".
 bool parse_real(const std::string& s, double& out) {
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(begin, &end);
-  if (end != begin && *end == '\0') return errno == 0 || std::isfinite(out);
-  if (end != begin && (*end == '+' || *end == '-')) {
-    std::string fixed(begin, static_cast<size_t>(end - begin));
-    fixed += 'e';
-    fixed += end;
-    char* end2 = nullptr;
-    out = std::strtod(fixed.c_str(), &end2);
-    return end2 != fixed.c_str() && *end2 == '\0';
+  const size_t n = s.size();
+  size_t k = 0;
+  auto digits = [&] {
+    const size_t from = k;
+    while (k < n && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
+    return k - from;
+  };
+  if (k < n && (s[k] == '+' || s[k] == '-')) ++k;
+  size_t mantissa = digits();
+  if (k < n && s[k] == '.') {
+    ++k;
+    mantissa += digits();
   }
-  return false;
+  if (mantissa == 0) return false;
+  std::string text = s.substr(0, k);
+  if (k < n) {
+    const char c = s[k];
+    if (c == 'e' || c == 'E' || c == 'd' || c == 'D')
+      ++k;
+    else if (c != '+' && c != '-')
+      return false;
+    text += 'e';
+    const size_t sign = k;
+    if (k < n && (s[k] == '+' || s[k] == '-')) ++k;
+    text += s.substr(sign, k - sign);
+    const size_t from = k;
+    if (digits() == 0 || k != n) return false;
+    text += s.substr(from);
+  }
+  out = std::strtod(text.c_str(), nullptr);
+  // Beyond the range of a double: an overflow to inf, or a non-zero value
+  // that underflows to 0 or to a subnormal (1e-320), which loses its digits.
+  const bool nonzero = text.find_first_of("123456789") < text.find_first_of("eE");
+  return std::isfinite(out) && (!nonzero || std::fabs(out) >= std::numeric_limits<double>::min());
+}
+
+bool is_blank(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// Whether the characters on both sides of the boundary `end` between a
+// field from column `first` and the next one (of width `next_width`, 0:
+// none) are one value run on across it. Fields may touch (LS-DYNA's *NODE:
+// "     1011.0000000000e-03", or "-1.0E+00-2.0E+00"), so a run of characters
+// across the boundary is one value wider than its field when the whole run
+// reads as one number, unless the left piece is right-justified in its
+// field and the right piece fills its own field exactly (the usual
+// "%8d%16.9e" of pre-processors), and the right piece does not start with a
+// leading zero ("000000e-03" is what a cut leaves, not what a writer writes).
+bool runs_on(const std::string& s, size_t first, size_t end, int next_width) {
+  if (is_blank(s[end - 1]) || is_blank(s[end])) return false;
+  if (next_width == 0) return true;  // past the last field
+  size_t r0 = end - 1, r1 = end;
+  while (r0 > 0 && !is_blank(s[r0 - 1])) --r0;
+  while (r1 < s.size() && !is_blank(s[r1])) ++r1;
+  double value = 0.0;
+  if (!parse_real(s.substr(r0, r1 - r0), value)) return false;  // two values side by side
+  const bool right_justified = r0 > first;
+  const size_t next_end = end + static_cast<size_t>(next_width);
+  const bool right_fills = r1 >= next_end;  // beyond: the next boundary is checked in turn
+  const bool leading_zero =
+      s[end] == '0' && end + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[end + 1]));
+  return !(right_justified && right_fills && !leading_zero);
+}
+
+bool only_blanks(std::string_view s) {
+  for (char c : s)
+    if (!std::isspace(static_cast<unsigned char>(c))) return false;
+  return true;
 }
 
 }  // namespace
@@ -53,12 +109,6 @@ std::string Where::prefix() const {
 }
 
 namespace {
-
-bool blank(std::string_view s) {
-  for (char c : s)
-    if (!std::isspace(static_cast<unsigned char>(c))) return false;
-  return true;
-}
 
 // The keyword state machine shared by the streaming reader and split_keywords.
 class Splitter {
@@ -86,7 +136,7 @@ class Splitter {
     if (!open_) return true;  // text before the first keyword
     // A blank line is a card of defaults, as in LS-DYNA (a blank *PART
     // heading, say); blank lines just before the next keyword are spacing.
-    if (blank(line)) {
+    if (only_blanks(line)) {
       ++pending_blank_;
       return true;
     }
@@ -133,10 +183,39 @@ class Collect : public KeywordSink {
 
 }  // namespace
 
-void read_keywords(std::istream& in, KeywordSink& sink) {
+namespace {
+
+// One line of at most kMaxLineLength characters (without the newline);
+// false at the end of the input. A longer line, or a NUL byte, is not a
+// keyword deck (/dev/zero, a binary file): refused before it fills memory.
+bool bounded_line(std::istream& in, std::string& line, int line_no, const std::string& file) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  if (!buf) return false;
+  while (true) {
+    const int c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !line.empty();
+    }
+    if (c == '\n') return true;
+    if (c == '\0')
+      throw Error(Status::InvalidInput,
+                  Where{file, "", line_no}.prefix() + "a NUL byte: this is not a keyword deck (a text file)");
+    if (line.size() >= kMaxLineLength)
+      throw Error(Status::InvalidInput, Where{file, "", line_no}.prefix() + "a line longer than " +
+                                            std::to_string(kMaxLineLength) +
+                                            " characters: this is not a keyword deck");
+    line.push_back(static_cast<char>(c));
+  }
+}
+
+}  // namespace
+
+void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file) {
   Splitter split(sink);
   std::string line;
-  while (std::getline(in, line))
+  for (int line_no = 1; bounded_line(in, line, line_no, file); ++line_no)
     if (!split.line(line)) return;
   split.finish();
 }
@@ -169,11 +248,23 @@ CardFields::CardFields(const Card& card, const std::vector<Field>& layout, Where
       a = b + 1;
     }
   } else {
+    // Fixed columns. A value wider than its field ("1.600000000e-03" in a
+    // field of 10) would be cut silently (LS-DYNA's reader reads 1.6
+    // there): refused, as is text past the last column.
     size_t a = 0;
-    for (const Field& f : layout) {
-      values_.push_back(a < s.size() ? trim(std::string_view(s).substr(a, f.width)) : std::string());
-      a += f.width;
+    for (size_t k = 0; k < layout.size(); ++k) {
+      const size_t w = static_cast<size_t>(layout[k].width);
+      values_.push_back(a < s.size() ? trim(std::string_view(s).substr(a, w)) : std::string());
+      const size_t end = a + w;  // the first column after the field
+      if (end < s.size() && runs_on(s, a, end, k + 1 < layout.size() ? layout[k + 1].width : 0))
+        columns_overrun(k, a, end, k + 1 < layout.size() ? layout[k + 1].name : nullptr);
+      a = end;
     }
+    if (a < s.size() && !only_blanks(std::string_view(s).substr(a)))
+      throw Error(Status::InvalidInput, where_.prefix() + "text '" + trim(std::string_view(s).substr(a)) +
+                                            "' past the last field (" + layout.back().name +
+                                            ", which ends at column " + std::to_string(a) +
+                                            "); separate the fields with commas for free format");
   }
   if (values_.size() > layout.size()) {
     // Extra free-format fields beyond the layout are an error only if not blank.
@@ -184,6 +275,14 @@ CardFields::CardFields(const Card& card, const std::vector<Field>& layout, Where
                                               " expected");
   }
   values_.resize(layout.size());
+}
+
+void CardFields::columns_overrun(size_t k, size_t first, size_t end, const char* next) const {
+  std::string msg = where_.prefix() + "field " + layout_[k].name + " (columns " + std::to_string(first + 1) +
+                    "-" + std::to_string(end) + ") runs on into column " + std::to_string(end + 1);
+  msg += next ? std::string(", the first of field ") + next : std::string(", past the last field");
+  msg += ": the value is wider than its column (separate the fields with commas for free format)";
+  throw Error(Status::InvalidInput, msg);
 }
 
 bool CardFields::blank(size_t k) const { return values_[k].empty(); }
@@ -197,7 +296,7 @@ void CardFields::bad(size_t k, const char* what) const {
 double CardFields::real(size_t k, double fallback) const {
   if (values_[k].empty()) return fallback;
   double v = 0.0;
-  if (!parse_real(values_[k], v) || !std::isfinite(v)) bad(k, "a finite number");
+  if (!parse_real(values_[k], v)) bad(k, "a number within the range of a double");
   return v;
 }
 

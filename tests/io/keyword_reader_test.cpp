@@ -107,10 +107,15 @@ TEST(CardFields, FixedWidthFieldsAreColumnsNotWords) {
   EXPECT_DOUBLE_EQ(f.real(1), 2.0);
   EXPECT_TRUE(f.blank(2));
   EXPECT_TRUE(f.blank(3));
-  // numbers touching across a column boundary are split by the columns
-  const CardFields g = card("123456789012345", kTen);
-  EXPECT_EQ(g.integer(0), 1234567890);
-  EXPECT_EQ(g.integer(1), 12345);
+  // a number running on across a column boundary is refused (it was split
+  // by the columns, silently), naming the field and the columns
+  try {
+    card("123456789012345", kTen);
+    ADD_FAILURE() << "a value wider than its field was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("field A (columns 1-10) runs on into column 11"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(CardFields, MixedWidths) {

@@ -46,8 +46,10 @@ class KeywordSink {
 
 // Reads a deck line by line; stops at *END. Blank lines inside a keyword are
 // blank cards (their fields take the defaults); blank lines before the next
-// keyword are spacing and dropped.
-void read_keywords(std::istream& in, KeywordSink& sink);
+// keyword are spacing and dropped. A line over kMaxLineLength characters or
+// a NUL byte is refused (`file` names it in the message).
+inline constexpr size_t kMaxLineLength = 65536;
+void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file = {});
 
 // The same for text in memory, every block buffered.
 std::vector<KeywordBlock> split_keywords(std::string_view text);
@@ -58,7 +60,9 @@ struct Field {
   int width;
 };
 
-// The fields of one card, split by a layout.
+// The fields of one card, split by a layout: at commas when the card has
+// one (free format), else at the layout's columns, where a value that runs
+// on into the next field's columns, or text past the last field, is refused.
 class CardFields {
  public:
   CardFields(const Card& card, const std::vector<Field>& layout, Where where);
@@ -70,6 +74,7 @@ class CardFields {
 
  private:
   [[noreturn]] void bad(size_t k, const char* what) const;
+  [[noreturn]] void columns_overrun(size_t k, size_t first, size_t end, const char* next) const;
   std::vector<std::string> values_;
   const std::vector<Field>& layout_;
   Where where_;
