@@ -1,8 +1,8 @@
 // The `demfem` command: runs an LS-DYNA-style keyword deck.
-//   demfem run DECK [-o DIR]
-#include <unistd.h>
-
+//   demfem run DECK [-o DIR] [--progress SECONDS | -q]
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -13,11 +13,12 @@ namespace {
 
 int usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: demfem run DECK [-o DIR]\n"
+               "usage: demfem run DECK [-o DIR] [--progress SECONDS | -q]\n"
                "  Runs the keyword deck DECK; results go to DIR (default: DECK's name with .out):\n"
                "  glstat.csv, states.h5 + states.xdmf (open in ParaView), summary.json, and\n"
                "  rbforc.csv when the deck has rigid parts, rcforc.csv when it has\n"
-               "  DE-to-surface couplings.\n"
+               "  DE-to-surface couplings. A progress line goes to stderr every 10 s of\n"
+               "  wall time (--progress SECONDS to change it, -q for none).\n"
                "  demfem --version\n");
   return out == stdout ? 0 : 2;
 }
@@ -32,9 +33,19 @@ int main(int argc, char** argv) {
   }
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage(stderr);
   std::string deck_path = argv[2], out_dir;
+  double progress = 10.0;  // seconds between progress lines
   for (int k = 3; k < argc; ++k) {
     if (!std::strcmp(argv[k], "-o") && k + 1 < argc) {
       out_dir = argv[++k];
+    } else if (!std::strcmp(argv[k], "-q") || !std::strcmp(argv[k], "--quiet")) {
+      progress = 0.0;
+    } else if (!std::strcmp(argv[k], "--progress") && k + 1 < argc) {
+      char* end = nullptr;
+      progress = std::strtod(argv[++k], &end);
+      if (*end != '\0' || !(progress > 0.0) || !std::isfinite(progress)) {
+        std::fprintf(stderr, "demfem: --progress takes a positive number of seconds, not '%s'\n", argv[k]);
+        return usage(stderr);
+      }
     } else {
       std::fprintf(stderr, "demfem: unknown argument '%s'\n", argv[k]);
       return usage(stderr);
@@ -51,7 +62,7 @@ int main(int argc, char** argv) {
   }
   demfem::io::RunOptions opt;
   opt.out_dir = out_dir;
-  opt.progress = isatty(fileno(stderr)) != 0;
+  opt.progress_interval = progress;
   opt.log = stderr;
   const demfem::io::Summary s = demfem::io::run_case(std::move(deck), opt);
   if (s.status != "ok") {

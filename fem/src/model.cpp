@@ -71,6 +71,17 @@ void Model::validate(const Loading& loading) const {
     std::sort(ids.begin(), ids.end());
     const auto dup = std::adjacent_find(ids.begin(), ids.end());
     if (dup != ids.end()) invalid("node " + std::to_string(*dup) + " is defined twice");
+    if (!ids.empty() && ids.front() <= 0)
+      invalid("node " + std::to_string(ids.front()) + ": ids must be positive");
+  }
+  {  // element ids: positive, and unique over all parts (as the deck's EID)
+    std::vector<int64_t> ids;
+    for (const ElementBlock& b : blocks) ids.insert(ids.end(), b.id.begin(), b.id.end());
+    std::sort(ids.begin(), ids.end());
+    const auto dup = std::adjacent_find(ids.begin(), ids.end());
+    if (dup != ids.end()) invalid("element " + std::to_string(*dup) + " is defined twice");
+    if (!ids.empty() && ids.front() <= 0)
+      invalid("element " + std::to_string(ids.front()) + ": ids must be positive");
   }
   for (size_t i = 0; i < n; ++i)
     if (!finite(x0[i]) || !finite(v0[i]) || !finite(w0[i]))

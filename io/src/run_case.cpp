@@ -17,6 +17,25 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+std::string hms(double seconds) {
+  const long long s = static_cast<long long>(std::max(0.0, std::min(seconds, 3.6e8)));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+  return buf;
+}
+
+// One line, as LS-DYNA's cycle lines: where the run is and how long it has left.
+void progress_line(const world::World& w, double t0, double elapsed) {
+  const double t = w.time(), end = w.end_time();
+  const double left = t > t0 ? elapsed * (end - t) / (t - t0) : 0.0;
+  std::fprintf(stderr,
+               "demfem: t %.4e (%5.1f %%)  step %lld  dt %.3e  spheres %lld  contacts %lld  elapsed %s  "
+               "left %s\n",
+               t, 100.0 * t / end, static_cast<long long>(w.steps()), w.dt(),
+               static_cast<long long>(w.dem().size()), static_cast<long long>(w.dem().contacts()),
+               hms(elapsed).c_str(), t > t0 ? hms(left).c_str() : "?");
+}
+
 }  // namespace
 
 std::string default_output_dir(const std::string& deck_path) {
@@ -60,6 +79,9 @@ Summary run_case(world::WorldModel model, const RunOptions& opt) {
   std::unique_ptr<world::World> world;
   try {
     world = std::make_unique<world::World>(std::move(model));
+    if (opt.log)
+      for (const std::string& w : world->dem().warnings())
+        std::fprintf(opt.log, "demfem: warning: %s\n", w.c_str());
   } catch (const Error& e) {
     sum.status = "error";
     sum.message = e.what();
@@ -76,7 +98,6 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
   world::World* world = &world_;
   Summary sum;
   if (!make_output_dir(opt.out_dir, sum)) return sum;
-  const double end_time = world->end_time();
   Simulation* sim = &world->dem();
   sum.dt = sim->dt();
   sum.particles = static_cast<int64_t>(sim->size());
@@ -111,6 +132,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
   // written inside it are taken off the loop's time.
   output_seconds = 0.0;
   const auto t_start = Clock::now();
+  const double t_begin = world->time();
   auto t_report = t_start;
   double particle_steps = 0.0;
   world::OutputsDue last = everything;  // what the last write of the run wrote
@@ -125,22 +147,21 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
       }
       last = world->outputs_due();
       if (last.any()) write_outputs(last);
-      if (opt.progress && seconds_since(t_report) > 1.0) {
+      if (opt.progress_interval > 0.0 && seconds_since(t_report) >= opt.progress_interval) {
         t_report = Clock::now();
-        const double elapsed = seconds_since(t_start) - output_seconds;
-        if (seconds_since(t_start) > 2.0)
-          std::fprintf(stderr, "\r  t = %.4e  step %lld  %5.1f%%  %.3e particle-steps/s   ", sim->time(),
-                       static_cast<long long>(sim->steps()), 100.0 * sim->time() / end_time,
-                       particle_steps / std::max(elapsed, 1e-9));
+        progress_line(*world, t_begin, seconds_since(t_start));
       }
     }
     const double loop_seconds = seconds_since(t_start) - output_seconds;
-    if (opt.progress && seconds_since(t_start) > 2.0) std::fprintf(stderr, "\n");
     sum.wall_seconds = loop_seconds;
     sum.particle_steps_per_second = loop_seconds > 0.0 ? particle_steps / loop_seconds : 0.0;
-    // The final state is always written (for an error: the last finite one
-    // was written at its interval; the blown-up one is not).
-    if (sum.status == "ok") write_outputs({!last.glstat, !last.states});
+    // The final state is always written; after a failure too where it is
+    // still finite (the guard stopped it: what it shows is the cause), else
+    // the last finite one is the one written at its interval.
+    if (sum.status == "ok")
+      write_outputs({!last.glstat, !last.states});
+    else if (sim->state_finite())
+      write_outputs(everything);
     files->close();
   } catch (const Error& e) {
     sum.status = "error";

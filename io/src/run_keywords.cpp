@@ -40,8 +40,17 @@ bool RunKeywords::read(const KeywordBlock& b) {
 void RunKeywords::termination(const KeywordBlock& b) {
   need_cards(b, 1);
   const CardFields f = fields(b, 0, kTermination);
-  model_.time.end_time = f.real(0);
-  if (!(model_.time.end_time > 0.0)) fail(at(b, b.cards[0].line), "field ENDTIM must be positive");
+  const Where w = at(b, b.cards[0].line);
+  TimeControl& time = model_.time;
+  time.end_time = f.real(0);
+  if (!(time.end_time > 0.0)) fail(w, "field ENDTIM must be positive");
+  time.end_cycle = f.integer(1, 0);
+  time.dtmin = f.real(2, 0.0);
+  check(w, time.check());
+  for (size_t k : {size_t{3}, size_t{4}})
+    if (f.real(k, 0.0) != 0.0)
+      model_.warnings.push_back(w.prefix() + "field " + kTermination[k].name +
+                                " is ignored (demfem has no energy or mass-scaling termination)");
 }
 
 void RunKeywords::timestep(const KeywordBlock& b) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <limits>
+#include <sstream>
 
 namespace demfem::world {
 
@@ -36,6 +38,7 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
   const double dtinit = m.time.dtinit;
   // Spheres to come (from a source) limit the step as those there do.
   const bool spheres = m.spheres.size() > 0 || !m.dem.injections.empty();
+  check_node_ids(m);
   std::vector<HostSurfaceSpec> hosts = std::move(m.hosts);
   std::vector<uint32_t> first_node;
   add_host_parts(m.fem, m.spheres, m.dem.parts.size(), hosts, first_node);
@@ -68,6 +71,7 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     throw Error(Status::InvalidInput, "*DEFINE_DE_TO_SURFACE_COUPLING: the model has no FE surface");
   }
   stable_dt_ = sim_->dt();
+  check_run_length();
   for (size_t s = 0; s < hosts.size(); ++s) {
     Host h;
     h.first = first_node[s];
@@ -87,6 +91,41 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
 }
 
 World::~World() = default;
+
+void World::check_node_ids(const WorldModel& m) {
+  // A node id names a sphere or an FE node, never both (the sets, the
+  // outputs and the deck's *NODE cards would not know which).
+  std::vector<int64_t> spheres = m.spheres.id, fe = m.fem.node_id;
+  std::sort(spheres.begin(), spheres.end());
+  std::sort(fe.begin(), fe.end());
+  std::vector<int64_t> both;
+  std::set_intersection(spheres.begin(), spheres.end(), fe.begin(), fe.end(), std::back_inserter(both));
+  if (!both.empty())
+    throw Error(Status::InvalidInput, "node " + std::to_string(both.front()) +
+                                          " is both a sphere and an FE node; a node id names one of them");
+}
+
+void World::check_run_length() const {
+  const double end = time_control_.end_time;
+  if (!(end > 0.0)) return;  // a host drives the steps
+  const double dt = stable_dt_;
+  const std::string step = time_control_.dtinit > 0.0 ? "DTINIT " : "the stable time step ";
+  std::ostringstream os;
+  os.precision(4);
+  if (dt > end) {
+    os << step << dt << " is longer than ENDTIM " << end
+       << ": the run would end before its first step (check ENDTIM, DTINIT, and the moduli and densities "
+          "that set the step)";
+    throw Error(Status::InvalidInput, os.str());
+  }
+  const double steps = end / dt;
+  const double cap = time_control_.end_cycle > 0 ? static_cast<double>(time_control_.end_cycle) : steps;
+  if (std::min(steps, cap) > kMaxSteps) {
+    os << "ENDTIM " << end << " at " << step << dt << " needs " << steps << " steps, more than " << kMaxSteps
+       << ": check ENDTIM, DTINIT, and the moduli and densities that set the step";
+    throw Error(Status::InvalidInput, os.str());
+  }
+}
 
 OutputsDue World::outputs_due() const {
   return {glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt())};
@@ -115,7 +154,19 @@ Status World::step(bool energy) {
   }
   // A plain step's host forces are its own (an advance averages its sub-steps).
   reset_host_forces();
-  return step_once(energy);
+  const Status s = step_once(energy);
+  if (s != Status::Ok || !energy) return s;
+  // The energies written out must be numbers: a value of the deck that
+  // overflows (a load curve of 1e300) shows first there.
+  const Energies e = sim_->energies();
+  if (!std::isfinite(e.kinetic + e.rotational + e.elastic)) {
+    std::ostringstream os;
+    os << "the spheres' energies are not finite at step " << steps() << ", time " << time() << " (kinetic "
+       << e.kinetic << ", rotational " << e.rotational << ", elastic " << e.elastic
+       << "): a value of the model overflows (a velocity, a load curve, a radius, a bond area)";
+    return fail(Status::NonFiniteState, os.str());
+  }
+  return Status::Ok;
 }
 
 Status World::step_once(bool energy) {

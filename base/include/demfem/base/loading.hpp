@@ -16,13 +16,21 @@ namespace demfem {
 // *CONTROL_TERMINATION and *CONTROL_TIMESTEP.
 struct TimeControl {
   double end_time = 0.0;  // ENDTIM
-  double dtinit = 0.0;    // DTINIT: > 0, a fixed step
-  double tssfac = 0.9;    // TSSFAC: the scale on the automatic step
-  // ENDTIM not negative, DTINIT not negative, TSSFAC in (0, 1].
+  int64_t end_cycle = 0;  // ENDCYC: > 0, the run also stops after this many steps
+  // DTMIN: the run stops when the step falls below DTMIN times the first
+  // one (LS-DYNA's TSMIN); demfem's step is fixed for a run, so it is never
+  // reached for DTMIN < 1.
+  double dtmin = 0.0;
+  double dtinit = 0.0;  // DTINIT: > 0, a fixed step
+  double tssfac = 0.9;  // TSSFAC: the scale on the automatic step
+  // ENDTIM, ENDCYC, DTINIT not negative, DTMIN in [0, 1), TSSFAC in (0, 1].
   FieldCheck check() const {
     if (FieldCheck e =
             rule::first({rule::not_negative("ENDTIM", end_time), rule::not_negative("DTINIT", dtinit)}))
       return e;
+    if (end_cycle < 0) return FieldError{"ENDCYC", "must not be negative"};
+    if (!(dtmin >= 0.0 && dtmin < 1.0))
+      return FieldError{"DTMIN", "must lie in [0, 1) (the run would stop before its first step)"};
     if (!(tssfac > 0.0 && tssfac <= 1.0)) return FieldError{"TSSFAC", "must lie in (0, 1]"};
     return std::nullopt;
   }

@@ -12,7 +12,10 @@ namespace demfem::io {
 
 struct RunOptions {
   std::string out_dir;
-  bool progress = false;     // a progress line on stderr (for terminals)
+  // Seconds of wall time between progress lines on stderr (time, step, dt,
+  // spheres, contacts, elapsed, estimated time left), on a terminal or in a
+  // cluster log alike; 0: none.
+  double progress_interval = 0.0;
   std::FILE* log = nullptr;  // warnings and the closing lines; nullptr: silent
 };
 

@@ -6,8 +6,11 @@
 // One step:
 //   DEM step -> FE step -> host surfaces placed at t + dt -> coupling forces
 //   (on both sides, for the next kick).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +29,9 @@ struct OutputsDue {
   bool states = false;  // states.h5
   bool any() const { return glstat || states; }
 };
+
+// More steps than any run needs: 1e10 steps of one sphere take hours.
+inline constexpr double kMaxSteps = 1e10;
 
 class World {
  public:
@@ -81,8 +87,11 @@ class World {
   // Whether the next step ends on a glstat output or at the end time (it
   // then sums the contacts' elastic energy).
   bool energy_due_next() const;
-  // Whether the end time is reached.
-  bool finished() const { return time() >= end_time() - 1e-9 * dt(); }
+  // Whether the end time, or the end cycle (ENDCYC), is reached.
+  bool finished() const {
+    return time() >= end_time() - 1e-9 * dt() ||
+           (time_control_.end_cycle > 0 && steps() >= time_control_.end_cycle);
+  }
 
   Simulation& dem() { return *sim_; }
   const Simulation& dem() const { return *sim_; }
@@ -114,10 +123,27 @@ class World {
     double interval = 0.0;
     double next = 0.0;
     bool due(double t, double dt) const { return interval > 0.0 && t >= next - 1e-6 * dt; }
+    // In steps of the interval, as always; when the interval is lost in
+    // next's rounding (1e-30 s at t = 1 s) or next is far behind (an
+    // interval much shorter than the step), straight past now.
     void advance(double t, double dt) {
-      while (interval > 0.0 && next <= t + 1e-6 * dt) next += interval;
+      if (!(interval > 0.0)) return;
+      const double now = t + 1e-6 * dt;
+      for (int k = 0; next <= now; ++k) {
+        const double after = next + interval;
+        if (after == next || k == 1000) {
+          next = std::max((std::floor(now / interval) + 1.0) * interval,
+                          std::nextafter(now, std::numeric_limits<double>::infinity()));
+          return;
+        }
+        next = after;
+      }
     }
   };
+  // Refuses a run that ends before its first step or needs more than
+  // kMaxSteps (an ENDTIM, a DTINIT or a modulus off by orders of magnitude).
+  void check_run_length() const;
+  static void check_node_ids(const WorldModel& m);
   void place_hosts();
   void add_host_forces();
   void reset_host_forces();
