@@ -6,9 +6,11 @@
 namespace demfem::capi {
 
 void need_finite_vec(const double* a, int64_t count, const char* what) {
-  for (int64_t k = 0; k < 3 * count; ++k)
-    if (!std::isfinite(a[k]))
-      fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + "[" + std::to_string(k) + "] is not finite");
+  for (int64_t k = 0; k < count; ++k)
+    for (int64_t c = 0; c < 3; ++c)
+      if (!std::isfinite(a[3 * k + c]))
+        fail(DEMFEM_STATUS_INVALID_ARGUMENT,
+             std::string(what) + "[" + std::to_string(3 * k + c) + "] is not finite");
 }
 
 int32_t curve_index(const Handle* w, demfem_id id, const char* what) {

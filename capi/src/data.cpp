@@ -26,9 +26,8 @@ int components(int32_t field) {
 // Rows [first, first + count) of n, and a stride that holds the field.
 void need_rows(int64_t first, int64_t count, size_t n, int64_t stride, int comps) {
   if (first < 0 || count < 0 || first > static_cast<int64_t>(n) || count > static_cast<int64_t>(n) - first)
-    fail(DEMFEM_STATUS_INVALID_ARGUMENT, "rows [" + std::to_string(first) + ", " +
-                                             std::to_string(first + count) + ") lie outside [0, " +
-                                             std::to_string(n) + ")");
+    fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::to_string(count) + " rows from row " + std::to_string(first) +
+                                             " do not lie inside [0, " + std::to_string(n) + ")");
   if (stride < comps)
     fail(DEMFEM_STATUS_INVALID_ARGUMENT, "stride " + std::to_string(stride) +
                                              " is smaller than the field's " + std::to_string(comps) +
@@ -263,6 +262,10 @@ demfem_status demfem_fe_nodes_view(const demfem_world* c_world, int32_t field, d
     const world::World& w = need_running(world);
     need(view, "view");
     components(field);
+    // The fields FE nodes have, whether or not the world has FE nodes.
+    if (field != DEMFEM_FIELD_ID && field != DEMFEM_FIELD_POSITION && field != DEMFEM_FIELD_VELOCITY &&
+        field != DEMFEM_FIELD_FORCE && field != DEMFEM_FIELD_MASS)
+      fail(DEMFEM_STATUS_INVALID_ARGUMENT, "FE nodes have no such field to view");
     const fem::Structure* fe = w.fem();
     if (!fe) {
       *view = {nullptr, 0, 0, field == DEMFEM_FIELD_ID || field == DEMFEM_FIELD_MASS ? 1 : 3,

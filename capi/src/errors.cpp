@@ -38,6 +38,12 @@ demfem_status report(Handle* w, const char* fn, demfem_status s, const std::stri
 void need_count(int64_t count, const char* what) {
   if (count < 0)
     fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " is negative (" + std::to_string(count) + ")");
+  // Spheres and nodes have 32-bit local indices; a larger count is a wrong
+  // argument, and 3 * count stays far from overflowing.
+  if (count > kMaxCount)
+    fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " = " + std::to_string(count) +
+                                             " is more than a world holds (" + std::to_string(kMaxCount) +
+                                             ")");
 }
 
 void need_finite(double v, const std::string& what) {
@@ -46,7 +52,8 @@ void need_finite(double v, const std::string& what) {
 
 size_t index_of(const Handle* w, demfem_id id, Kind kind, size_t count, const char* what) {
   if (id == 0) fail(DEMFEM_STATUS_INVALID_ARGUMENT, std::string(what) + " is 0 (none)");
-  const uint64_t serial = id >> 48, k = (id >> 40) & 0xffu, index1 = id & ((uint64_t{1} << 40) - 1);
+  const uint64_t serial = id >> 32, k = (id >> kIdIndexBits) & 0xffu,
+                 index1 = id & ((uint64_t{1} << kIdIndexBits) - 1);
   if (serial != w->serial || k != static_cast<uint64_t>(kind) || index1 == 0 || index1 > count)
     fail(DEMFEM_STATUS_STALE_ID,
          std::string(what) + " (" + std::to_string(id) + ") is not an id of this kind in this world");

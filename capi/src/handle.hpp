@@ -29,7 +29,7 @@ struct CouplingSpec {
 };
 
 struct Handle {
-  uint16_t serial = 0;      // this world's generation, in every id it hands out
+  uint32_t serial = 0;      // this world's generation, in every id it hands out
   world::WorldModel model;  // the building phase
   bool deck_loaded = false;
   std::vector<CouplingSpec> couplings;
@@ -48,8 +48,9 @@ inline Handle* handle(demfem_world* w) { return reinterpret_cast<Handle*>(w); }
 inline const Handle* handle(const demfem_world* w) { return reinterpret_cast<const Handle*>(w); }
 inline demfem_world* c_handle(Handle* h) { return reinterpret_cast<demfem_world*>(h); }
 
-// Kinds of value ids: bits 63-48 the world's serial, 47-40 the kind,
-// 39-0 the index + 1.
+// Kinds of value ids: bits 63-32 the world's serial, 31-24 the kind,
+// 23-0 the index + 1. 32 bits of serial: an id outlives 2^32 - 2 worlds
+// created after its own before it could be taken for one of theirs.
 enum class Kind : uint64_t {
   Material = 1,
   Part = 2,
@@ -61,10 +62,7 @@ enum class Kind : uint64_t {
   Injection = 8,
   Bond = 9,
 };
-
-inline demfem_id make_id(const Handle* w, Kind k, size_t index) {
-  return (static_cast<uint64_t>(w->serial) << 48) | (static_cast<uint64_t>(k) << 40) | (index + 1);
-}
+inline constexpr uint64_t kIdIndexBits = 24;
 
 // A failure carried out of a body to the guard.
 struct Failure {
@@ -73,6 +71,12 @@ struct Failure {
 };
 
 [[noreturn]] inline void fail(demfem_status s, std::string msg) { throw Failure{s, std::move(msg)}; }
+
+inline demfem_id make_id(const Handle* w, Kind k, size_t index) {
+  if (index + 1 >= (uint64_t{1} << kIdIndexBits))
+    fail(DEMFEM_STATUS_INVALID_ARGUMENT, "more than 16777214 definitions of one kind");
+  return (static_cast<uint64_t>(w->serial) << 32) | (static_cast<uint64_t>(k) << kIdIndexBits) | (index + 1);
+}
 
 demfem_status to_c(Status s);
 const char* thread_error_c_str();
@@ -119,6 +123,8 @@ inline world::World& need_running_unlocked(Handle* w) {
   if (w->locked) fail(DEMFEM_STATUS_LOCKED, "the world is locked during a host callback");
   return world;
 }
+// Counts lie in [0, kMaxCount].
+inline constexpr int64_t kMaxCount = 2147483647;
 void need_count(int64_t count, const char* what);
 void need_finite(double v, const std::string& what);
 // The index an id names, checked against the world, kind and count.

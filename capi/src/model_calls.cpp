@@ -131,7 +131,10 @@ demfem_status demfem_particles_add(demfem_world* c_world, demfem_id part, int64_
              "radii[" + std::to_string(k) + "] = " + std::to_string(radii[k]) + " must be positive");
     Particles& p = world->model.spheres;
     int64_t next = 0;
+    // The next free ids are above every sphere's and every FE node's: a
+    // node id names one or the other.
     for (int64_t id : p.id) next = std::max(next, id);
+    for (int64_t id : world->model.fem.node_id) next = std::max(next, id);
     if (node_ids) {
       std::vector<int64_t> taken = p.id;
       taken.insert(taken.end(), node_ids, node_ids + count);

@@ -9,10 +9,10 @@ namespace {
 
 std::atomic<uint32_t> next_serial{0};
 
-uint16_t new_serial() {
+uint32_t new_serial() {
   // 0 never appears, so an id of 0 or of a never-created world is always stale.
-  uint16_t s = 0;
-  while (s == 0) s = static_cast<uint16_t>(next_serial.fetch_add(1) + 1);
+  uint32_t s = 0;
+  while (s == 0) s = next_serial.fetch_add(1) + 1;
   return s;
 }
 
@@ -67,9 +67,13 @@ demfem_status demfem_world_create(const demfem_world_def* def, demfem_world** wo
 
 demfem_status demfem_world_destroy(demfem_world* c_world) {
   auto* world = handle(c_world);
+  // Refused while locked, the world lives on and keeps the message.
+  if (world && world->locked)
+    return guard(world, "demfem_world_destroy", [] {
+      fail(DEMFEM_STATUS_LOCKED, "a world cannot be destroyed from its own host callback");
+    });
   return guard(nullptr, "demfem_world_destroy", [&] {
     if (!world) return;
-    if (world->locked) fail(DEMFEM_STATUS_LOCKED, "a world cannot be destroyed from its own host callback");
     // Closing writes the XDMF index; an error there must not leak the world.
     std::unique_ptr<Handle> owned(world);
     if (owned->output) owned->output->close();

@@ -111,7 +111,10 @@ DEMFEM_API demfem_status demfem_world_def_init(demfem_world_def* def, int64_t si
 #define demfem_world_def_default(def) demfem_world_def_init((def), (int64_t)sizeof(*(def)))
 /* def may be NULL (defaults). */
 DEMFEM_API demfem_status demfem_world_create(const demfem_world_def* def, demfem_world** world);
-/* Frees the world and everything it owns; NULL is accepted. Closes open output. */
+/* Frees the world and everything it owns; NULL is accepted. Closes open output.
+ * From the world's own host callback: DEMFEM_STATUS_LOCKED (the world lives on).
+ * The world is a pointer handle, as with free(): a call on it after destroy,
+ * or a second destroy, is the caller's error and is not detected. */
 DEMFEM_API demfem_status demfem_world_destroy(demfem_world* world);
 /* The message of the world's last failing call ("" if none). NULL gives the
  * thread's last error. Valid until the next call on the world. */
@@ -156,7 +159,9 @@ DEMFEM_API demfem_status demfem_part_add(demfem_world* world, const demfem_part_
 
 /* Spheres of a part from arrays: positions [3 count], radii [count];
  * velocities [3 count] or NULL (at rest); node_ids [count] or NULL (the next
- * free ids). Mass 4/3 pi r^3 RO of the part's material, inertia 2/5 m r^2. */
+ * free ids, above every sphere's and FE node's so far; a node id names a
+ * sphere or an FE node, never both). Mass 4/3 pi r^3 RO of the part's
+ * material, inertia 2/5 m r^2. */
 DEMFEM_API demfem_status demfem_particles_add(demfem_world* world, demfem_id part, int64_t count,
                                               const double* positions, const double* radii,
                                               const double* velocities, const int64_t* node_ids);
