@@ -36,10 +36,16 @@ std::vector<std::pair<uint32_t, uint32_t>> near_pairs(const Particles& p,
                                                       const std::vector<uint32_t>& members, double reach,
                                                       Accept bonded) {
   std::unordered_map<int64_t, std::vector<uint32_t>> cells;
+  // Unsigned: the products wrap (a signed overflow was undefined for a
+  // sphere at y = 1e13).
   auto key = [&](int64_t cx, int64_t cy, int64_t cz) {
-    return (cx * 73856093) ^ (cy * 19349663) ^ (cz * 83492791);
+    return static_cast<int64_t>((static_cast<uint64_t>(cx) * 73856093u) ^
+                                (static_cast<uint64_t>(cy) * 19349663u) ^
+                                (static_cast<uint64_t>(cz) * 83492791u));
   };
-  auto coord = [&](double v) { return static_cast<int64_t>(std::floor(v / reach)); };
+  // Clamped before the cast (a double beyond 2^63 does not convert); far
+  // spheres share the outermost cells and the distance test decides.
+  auto coord = [&](double v) { return static_cast<int64_t>(std::clamp(std::floor(v / reach), -1e15, 1e15)); };
   for (uint32_t i : members) cells[key(coord(p.x[i].x), coord(p.x[i].y), coord(p.x[i].z))].push_back(i);
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (uint32_t i : members) {
@@ -125,6 +131,13 @@ void Bonds::add_bond(const BondDefinition& def, const Particles& p, uint32_t i, 
   const double kn = def.pbn / (p.radius[i] + p.radius[j]);  // per area
   const double area = std::numbers::pi * rb * rb;
   const double inertia = 0.25 * std::numbers::pi * rb * rb * rb * rb, polar = 2.0 * inertia;
+  // SFA = 1e-308 passed the check, then the area underflowed to 0 and the
+  // bond's energy was 0/0.
+  if (!(inertia >= std::numeric_limits<double>::min()) || !std::isfinite(inertia))
+    throw Error(Status::InvalidInput,
+                "the bond of nodes " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[j]) +
+                    ": its radius SFA x r = " + std::to_string(rb) +
+                    " gives an area or moment of inertia outside the range of a double (check SFA)");
   kn_.push_back(kn * area);
   ks_.push_back(def.pbs * kn * area);
   kb_.push_back(kn * inertia);

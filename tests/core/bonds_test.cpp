@@ -150,5 +150,38 @@ TEST(Bonds, BadValuesNameTheDefinition) {
   }
 }
 
+// SFA = 1e-308 passed the check; the bond's area underflowed to 0 and its
+// energy was 0/0 (issue 12).
+TEST(Bonds, ARadiusFactorWhoseAreaUnderflowsIsRefused) {
+  Model m = bonded_model();
+  m.bonds[0].sfa = 1e-308;
+  Particles p;
+  test::add_sphere(p, m, 1, kR, {0, 0, 0});
+  test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0});
+  try {
+    Bonds b;
+    b.form(m, p);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the bond of nodes 1 and 2: its radius SFA x r"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A sphere far out (y = 1e13, and 1e300) made the cell hash overflow (a
+// signed overflow, undefined) and the cell index a double beyond int64.
+TEST(Bonds, FarSpheresFormNoBondAndNoUndefinedBehaviour) {
+  Model m = bonded_model();
+  Particles p;
+  test::add_sphere(p, m, 1, kR, {0, 0, 0});
+  test::add_sphere(p, m, 2, kR, {2 * kR, 0, 0});
+  test::add_sphere(p, m, 3, kR, {0, 1e13, 0});
+  test::add_sphere(p, m, 4, kR, {0, 1e300, 0});
+  test::add_sphere(p, m, 5, kR, {0, 1e300, 2 * kR});
+  Bonds b;
+  b.form(m, p);
+  EXPECT_EQ(b.size(), 2u);  // 1-2 and, out there, 4-5
+}
+
 }  // namespace
 }  // namespace demfem
