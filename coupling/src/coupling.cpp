@@ -80,6 +80,8 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   surface_nodes_.erase(std::unique(surface_nodes_.begin(), surface_nodes_.end()), surface_nodes_.end());
   node_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) node_inv_mass_[i] = fem.free_inverse_mass(i);
+  contact_inv_mass_.resize(fem.nodes());
+  for (size_t i = 0; i < fem.nodes(); ++i) contact_inv_mass_[i] = fem.contact_inverse_mass(i);
   // The contact models: the sphere's material against the segment's, with
   // the coupling's coefficients. DAMP is a fraction of critical damping
   // (LS-DYNA), with the Hertz law on the tangent stiffness.
@@ -120,9 +122,9 @@ DeSurfaceCoupling::DeSurfaceCoupling(DeSurfaceCoupling&&) noexcept = default;
 DeSurfaceCoupling& DeSurfaceCoupling::operator=(DeSurfaceCoupling&&) noexcept = default;
 
 double DeSurfaceCoupling::stable_time_step(const Simulation& dem) const {
-  double inv_node = 0.0;  // of the lightest free node of the surface
+  double inv_node = 0.0;  // of the lightest node of the surface (a rigid body's: a bound)
   for (const std::array<int32_t, 4>& nd : seg_node_)
-    for (int32_t a : nd) inv_node = std::max(inv_node, node_inv_mass_[static_cast<size_t>(a)]);
+    for (int32_t a : nd) inv_node = std::max(inv_node, contact_inv_mass_[static_cast<size_t>(a)]);
   if (!(inv_node > 0.0)) return std::numeric_limits<double>::infinity();
   const Particles& p = dem.particles();
   double omega2 = 0.0;

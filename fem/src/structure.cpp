@@ -156,6 +156,23 @@ Structure::Structure(Model model, Loading loading, double tssfac)
                       " belongs to a rigid part; use *BOUNDARY_PRESCRIBED_MOTION_RIGID");
     }
   }
+  // What a contact force on a node of a free rigid body moves: at most
+  // 1/M + d^2 / I_min (d its distance from the centre), each term only where
+  // the body may translate or turn (constraints and prescribed motions hold
+  // it). The stable step of the contacts needs it: a light body beside stiff
+  // spheres went unstable while the step took it for infinitely heavy.
+  body_contact_inv_mass_.assign(n, 0.0);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    unsigned hold_t = body_fixed_t_[b], hold_r = body_fixed_r_[b];
+    for (const PrescribedMotion& pm : model_.motions)
+      if (pm.rigid_part == body_part_[b]) (dof_rotation(pm.dof) ? hold_r : hold_t) |= 1u << dof_axis(pm.dof);
+    const RigidBody& body = bodies_[b];
+    for (size_t i = 0; i < n; ++i)
+      if (body_of_node_[i] == static_cast<int32_t>(b))
+        body_contact_inv_mass_[i] =
+            (hold_t == 7u ? 0.0 : 1.0 / body.mass()) +
+            (hold_r == 7u ? 0.0 : norm2(x_[i] - body.centre()) / body.smallest_moment());
+  }
   inv_mass_.assign(n, 0.0);
   inv_rot_inertia_.assign(n, 0.0);
   for (size_t i = 0; i < n; ++i) {

@@ -7,6 +7,7 @@
 // with garbage.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -183,6 +184,64 @@ TEST_F(BadInput, ValueWiderThanItsColumnIsRefusedWithTheHintToUseCommas) {
   EXPECT_TRUE(contains(msg, "commas")) << msg;
   // its comma form is read
   EXPECT_DOUBLE_EQ(parse_deck(deck("1.600000000e-03,"), "ok.k").time.end_time, 1.6e-3);
+}
+
+// A free *MAT_RIGID plate of 13 mg resting on a steel sphere that rests on
+// the floor: the shared step took the plate for infinitely heavy, and the
+// plate went unstable on the stiff sphere (its energy grew without bound).
+// The step now bounds what a contact force moves on a rigid body
+// (1/M + d^2/I_min).
+TEST_F(BadInput, LightRigidBodyOnAStiffSphereStaysStable) {
+  const std::string text = R"(*KEYWORD
+*CONTROL_TERMINATION
+2.0e-3
+*DATABASE_GLSTAT
+1.0e-4
+*MAT_RIGID
+1,7850.0,2.0e11,0.3
+0,0,0
+*SECTION_SHELL
+1,2
+1.0e-6
+*PART
+plate
+1,1,1
+*MAT_ELASTIC
+2,7850.0,2.0e11,0.3
+*PART
+ball
+2,0,2
+*NODE
+1,-0.02,-0.02,0.0200005
+2,0.02,-0.02,0.0200005
+3,0.02,0.02,0.0200005
+4,-0.02,0.02,0.0200005
+10,0.0,0.0,0.01
+*ELEMENT_SHELL
+1,1,1,2,3,4
+*ELEMENT_DISCRETE_SPHERE
+10,2,0,0,0.01
+*RIGIDWALL_PLANAR
+0
+0,0,0,0,0,1
+*LOAD_BODY_Z
+0,9.81
+*DEFINE_DE_TO_SURFACE_COUPLING
+2,1,3,1
+0.0,0.0,0.0,100,0,0,0
+*END
+)";
+  const Summary s = run(text, dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  // The plate's weight is 1.2e-4 N; resting, its kinetic energy stays far
+  // below 1e-9 J (a stiff contact: overlaps of 1e-11 m).
+  const std::vector<std::string> rows = split(slurp(dir / "glstat.csv"), '\n');
+  const std::vector<std::string> head = split(rows[0], ',');
+  const size_t fe_ke =
+      static_cast<size_t>(std::find(head.begin(), head.end(), "fe_kinetic_energy") - head.begin());
+  double worst = 0.0;
+  for (size_t r = 1; r < rows.size(); ++r) worst = std::max(worst, std::stod(split(rows[r], ',')[fe_ke]));
+  EXPECT_LT(worst, 1e-9) << "the plate gained energy: an unstable step";
 }
 
 }  // namespace

@@ -136,8 +136,9 @@ class DeSurfaceCoupling {
   std::vector<std::array<int32_t, 4>> seg_node_;
   std::vector<int32_t> seg_part_;
   std::vector<double> seg_half_t_;
-  std::vector<uint32_t> surface_nodes_;  // FE nodes of the segments and shapes, ascending
-  std::vector<double> node_inv_mass_;    // [FE nodes] Structure::free_inverse_mass
+  std::vector<uint32_t> surface_nodes_;   // FE nodes of the segments and shapes, ascending
+  std::vector<double> node_inv_mass_;     // [FE nodes] Structure::free_inverse_mass
+  std::vector<double> contact_inv_mass_;  // [FE nodes] Structure::contact_inverse_mass (the stable step)
   // Rigid shapes (*DEMFEM_RIGID_SHAPE) of the surface parts, tested against
   // every coupled sphere within their bounding radius each step.
   struct ShapeRef {

@@ -64,6 +64,7 @@ class RigidBody {
   Vec3 point_velocity(const Vec3& offset) const;
 
   double mass() const { return mass_; }
+  double smallest_moment() const { return principal_.x; }  // I1 of the principal moments
   const Vec3& centre() const { return x_; }
   const Vec3& velocity() const { return v_; }
   Vec3 angular_velocity() const;                       // global axes

@@ -76,6 +76,11 @@ class Structure {
   double free_inverse_mass(size_t node) const {
     return body_of_node_[node] >= 0 || (fixed_[node] & 7u) == 7u ? 0.0 : inv_mass_[node];
   }
+  // For the stable step of contacts on the node: free_inverse_mass, and for a
+  // node of a rigid body a bound on what a force there moves (1/M + d^2/I_min).
+  double contact_inverse_mass(size_t node) const {
+    return body_of_node_[node] >= 0 ? body_contact_inv_mass_[node] : free_inverse_mass(node);
+  }
   // Forces (and moments) at t: internal (elements, as they act on the nodes)
   // and external (loads, couplings).
   const std::vector<Vec3>& internal_force() const { return fint_; }
@@ -144,9 +149,10 @@ class Structure {
   std::vector<Vec3> x_, v_, w_;
   std::vector<Vec3> fint_, mint_, fext_, mext_;
   std::vector<double> mass_, inv_mass_, rot_inertia_, inv_rot_inertia_;
-  std::vector<unsigned> fixed_;            // [n] constraint bits
-  std::vector<Vec3> v_before_, w_before_;  // [n] scratch: velocities before the kick (prescribed motion)
-  Vec3 gravity_;                           // body acceleration of the last force evaluation
+  std::vector<double> body_contact_inv_mass_;  // [n] for nodes of rigid bodies (contact_inverse_mass)
+  std::vector<unsigned> fixed_;                // [n] constraint bits
+  std::vector<Vec3> v_before_, w_before_;      // [n] scratch: velocities before the kick (prescribed motion)
+  Vec3 gravity_;                               // body acceleration of the last force evaluation
   double dt_ = 0.0;
   double time_ = 0.0;
   int64_t steps_ = 0;
