@@ -28,7 +28,12 @@ target_compile_definitions(demfem_capi PRIVATE DEMFEM_BUILDING_LIBRARY)
 # -g: abidw reads the public types from the debug information (the ABI check).
 target_compile_options(demfem_capi PRIVATE -g)
 target_link_options(demfem_capi PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/demfem.map -Wl,--no-undefined)
+  -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/demfem.map)
+# Every symbol resolved at link time; not under the sanitizers, whose
+# runtime the program that loads the library brings (clang links it there).
+if(NOT DEMFEM_SANITIZE)
+  target_link_options(demfem_capi PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(demfem_capi PROPERTIES
   OUTPUT_NAME demfem
   EXPORT_NAME demfem

@@ -6,9 +6,10 @@
 set -euo pipefail
 
 # abigail-tools: the C ABI check; python3-numpy and python3-matplotlib: the
-# Python example (ctypes) and its plot, run by the tests.
+# Python example (ctypes) and its plot, run by the tests; clang and its
+# runtime libraries: the checking build (sanitizers, libFuzzer) of scripts/check.sh.
 packages=(build-essential cmake pkg-config libgtest-dev libhdf5-dev libeigen3-dev libfcl-dev libccd-dev
-  abigail-tools python3 python3-numpy python3-matplotlib)
+  abigail-tools python3 python3-numpy python3-matplotlib clang libclang-rt-14-dev)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libbenchmark-dev liggghts lammps python3 time)
 fi

@@ -9,6 +9,10 @@ foreach(name errors invalid_args invalid_args_null invalid_args_running build_ru
   set_target_properties(demfem_capi_${name}_test PROPERTIES
     C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(demfem_capi_${name}_test PRIVATE -std=c99 -Wall -Wextra -pedantic -Werror)
+  if(DEMFEM_SANITIZE)
+    # The sanitizers' C++ runtime (UBSan's type checks) is linked by the C++ driver.
+    set_target_properties(demfem_capi_${name}_test PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
   target_compile_definitions(demfem_capi_${name}_test PRIVATE
     DEMFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DEMFEM_BINARY="$<TARGET_FILE:demfem>"

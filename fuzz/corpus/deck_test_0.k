@@ -1,0 +1,35 @@
+*KEYWORD
+$ every keyword demfem reads
+*TITLE
+unit deck
+*CONTROL_TERMINATION
+0.5
+*CONTROL_TIMESTEP
+1.0e-5,0.8
+*CONTROL_DISCRETE_ELEMENT
+$    NDAMP     TDAMP      FRIC     FRICR     NORMK    SHEARK       CAP     MXNSC
+       0.2       0.1       0.4      0.05    -300.0       0.5         1        12
+0.072,0.01,20.0
+*DEMFEM_DE_MODEL
+1,0.6,0.15,0.5
+*DEMFEM_DOMAIN
+-1.0,1.0,-2.0,2.0,0.0,3.0,1,0,1
+*DATABASE_GLSTAT
+1.0e-3
+*DATABASE_BINARY_D3PLOT
+2.0e-3
+*MAT_ELASTIC
+1,2500.0,1.0e7,0.3
+*MAT_ELASTIC_TITLE
+glass
+2,3.0+3,6.0e10,0.25
+*SECTION_SOLID
+1,0
+*PART
+spheres
+1,1,1
+*PART
+beads
+2,1,2
+*NODE
+1
