@@ -399,12 +399,12 @@ void FemKeywords::Build::velocities() {
     const Vec3 omega = g.omega * g.n;
     for (int32_t i : t.fe) {
       const size_t n = static_cast<size_t>(i);
-      out.v0[n] = g.v + cross(omega, out.x0[n] - g.c);
+      out.v0[n] = rigid_motion_velocity(g.v, omega, g.c, out.x0[n]);
       out.w0[n] = omega;
       if (g.irigid) overwritten[n] = 1;
     }
     for (uint32_t s : t.spheres) {
-      sp.v[s] = g.v + cross(omega, sp.x[s] - g.c);
+      sp.v[s] = rigid_motion_velocity(g.v, omega, g.c, sp.x[s]);
       sp.w[s] = omega;
     }
   }
@@ -413,7 +413,7 @@ void FemKeywords::Build::velocities() {
     for (int32_t i : nodes_of_part(part_of.at(pc.pid))) {
       const size_t n = static_cast<size_t>(i);
       if (overwritten[n]) continue;
-      out.v0[n] = pc.vt + cross(pc.vr, out.x0[n] - pc.centre);
+      out.v0[n] = rigid_motion_velocity(pc.vt, pc.vr, pc.centre, out.x0[n]);
       out.w0[n] = pc.vr;
     }
   }

@@ -42,6 +42,13 @@ constexpr double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.
 constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+
+// The velocity at x of a rigid motion: translation v of the point `centre`
+// and rotation omega about it (*INITIAL_VELOCITY_GENERATION, *PART_INERTIA).
+constexpr Vec3 rigid_motion_velocity(const Vec3& v, const Vec3& omega, const Vec3& centre, const Vec3& x) {
+  return v + cross(omega, x - centre);
+}
+
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 inline bool finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
