@@ -14,6 +14,7 @@
 
 #include "demfem/core/simulation.hpp"
 #include "support/builders.hpp"
+#include "support/thrown.hpp"
 
 namespace demfem {
 namespace {
@@ -25,14 +26,7 @@ Model base_model() { return test::one_material(2500.0, 1e7, 0.3); }
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::string construction_error(const Model& m, const Particles& p) {
-  try {
-    Simulation sim(m, p);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.status(), Status::InvalidInput) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "the constructor did not throw";
-  return {};
+  return test::thrown_message([&] { Simulation sim(m, p); });
 }
 
 TEST(Overlaps, FindsTheDeepestPairAndCountsThoseBeyondTheFraction) {

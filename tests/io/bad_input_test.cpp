@@ -15,6 +15,7 @@
 #include "demfem/io/deck.hpp"
 #include "demfem/io/run_case.hpp"
 #include "support/io_support.hpp"
+#include "support/thrown.hpp"
 
 namespace demfem::io {
 namespace {
@@ -36,14 +37,7 @@ std::string deck(const std::string& termination = "1.0e-3", const std::string& t
 
 // Reading the deck refuses it; the message.
 std::string deck_error(const std::string& text) {
-  try {
-    parse_deck(text, "bad.k");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.status(), Status::InvalidInput) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "the deck was read";
-  return {};
+  return thrown_message([&] { parse_deck(text, "bad.k"); });
 }
 
 using BadInput = TempDir;

@@ -10,6 +10,7 @@
 
 #include "demfem/io/deck.hpp"
 #include "demfem/io/keyword_reader.hpp"
+#include "support/thrown.hpp"
 
 namespace demfem::io {
 namespace {
@@ -25,14 +26,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 template <class F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.status(), Status::InvalidInput);
-    return e.what();
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return {};
+  return test::thrown_message(f);
 }
 
 // The case that ran 1000 times longer: ENDTIM 1.600000000e-03 in its field

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "support/thrown.hpp"
+
 namespace demfem::io {
 namespace {
 
@@ -20,14 +22,7 @@ CardFields card(const std::string& text, const std::vector<Field>& layout, int l
 // The message of the Error thrown by f, or "" (and a failure) if none.
 template <class F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.status(), Status::InvalidInput);
-    return e.what();
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return {};
+  return test::thrown_message(f);
 }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
