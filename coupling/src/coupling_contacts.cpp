@@ -195,6 +195,7 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       }
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
       next_history_.push_back({id, n, res.shear, res.roll});
+      note_overlap(id, seg_part_[s], overlap, r);
       ++contacts_;
     }
   }
@@ -235,15 +236,28 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
       on_part.force -= res.force;
       next_history_.push_back({id, c.normal, res.shear, res.roll});
+      note_overlap(id, sr.part, c.depth, r);
       ++contacts_;
     }
   }
+}
+
+void DeSurfaceCoupling::note_overlap(int64_t sphere, int32_t fem_part, double overlap, double r) {
+  const double ratio = overlap / r;
+  if (ratio > deep_fraction_) ++deep_contacts_;
+  if (!(ratio > deepest_.ratio)) return;
+  deepest_.id_i = sphere;
+  deepest_.id_j = fem_part;  // an index here; World names the part
+  deepest_.depth = overlap;
+  deepest_.ratio = ratio;
 }
 
 Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   const double t = dem.time(), dt = dem.dt();
   for (SurfaceForce& f : part_force_) f.force = {};
   contacts_ = 0;
+  deepest_ = {};
+  deep_contacts_ = 0;
   if (t < def_.birth || t > def_.death || (seg_node_.empty() && shapes_.empty())) return Status::Ok;
   if (const Status s = update_candidates(dem, fem); s != Status::Ok) return s;
   const Loading& fm = fem.loading();

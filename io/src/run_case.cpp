@@ -80,7 +80,7 @@ Summary run_case(world::WorldModel model, const RunOptions& opt) {
   try {
     world = std::make_unique<world::World>(std::move(model));
     if (opt.log)
-      for (const std::string& w : world->dem().warnings())
+      for (const std::string& w : world->warnings())
         std::fprintf(opt.log, "demfem: warning: %s\n", w.c_str());
   } catch (const Error& e) {
     sum.status = "error";

@@ -238,5 +238,59 @@ ball
   EXPECT_LT(worst, 1e-9) << "the plate gained energy: an unstable step";
 }
 
+// A sphere 0.5 mm inside a coupled belt (its thickness counts) was launched
+// without a word.
+TEST_F(BadInput, SphereInsideACoupledSurfaceIsReported) {
+  auto text = [](const std::string& extra) {
+    return std::string(R"(*KEYWORD
+*CONTROL_TERMINATION
+1.0e-2
+*MAT_RIGID
+1,7850.0,2.0e11,0.3
+1,7,7
+*SECTION_SHELL
+1,2
+1.0e-3
+*PART
+belt
+1,1,1
+*MAT_ELASTIC
+2,2500.0,1.0e7,0.3
+*PART
+grain
+2,0,2
+*NODE
+1,-0.05,-0.05,0.0
+2,0.05,-0.05,0.0
+3,0.05,0.05,0.0
+4,-0.05,0.05,0.0
+10,0.0,0.0,0.01
+*ELEMENT_SHELL
+1,1,1,2,3,4
+*ELEMENT_DISCRETE_SPHERE
+10,2,0,0,0.01
+*DEFINE_DE_TO_SURFACE_COUPLING
+2,1,3,1
+)") + extra +
+           "*END\n";
+  };
+  std::FILE* log = std::tmpfile();
+  const Summary s = run(text(""), dir, log);
+  EXPECT_EQ(s.status, "ok") << s.message;
+  std::rewind(log);
+  char buf[2048] = {};
+  const std::string said(buf, std::fread(buf, 1, sizeof buf - 1, log));
+  std::fclose(log);
+  EXPECT_TRUE(contains(said,
+                       "demfem: warning: 1 initial overlap of spheres with coupled surfaces deeper than "
+                       "PENTOL = 1 % of the radius; the deepest: node 10 overlaps the surface of FE part 1 "
+                       "by 0.0005 (5 % of its radius"))
+      << said;
+  const Summary r = run(text("*DEMFEM_DE_MODEL\n0,1.0,0.0,0.0,0.0,1\n"), dir);
+  EXPECT_EQ(r.status, "error");
+  EXPECT_TRUE(contains(r.message, "node 10 overlaps the surface of FE part 1")) << r.message;
+  EXPECT_TRUE(contains(r.message, "PENCHK = 1")) << r.message;
+}
+
 }  // namespace
 }  // namespace demfem::io

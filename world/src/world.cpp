@@ -85,9 +85,38 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     hosts_.push_back(std::move(h));
   }
   // The coupling forces of t = 0, so that the first kick feels them.
-  for (coupling::DeSurfaceCoupling& c : couplings_)
+  const DeControl& de = sim_->model().de;
+  warnings_ = sim_->warnings();
+  for (coupling::DeSurfaceCoupling& c : couplings_) {
+    c.set_deep_fraction(de.pentol);
     if (c.add_forces(*sim_, *fem_) != Status::Ok) throw Error(Status::InvalidInput, c.last_error());
+    check_initial_surface_overlaps(c);
+  }
   add_host_forces();
+}
+
+std::string World::surface_overlap(const coupling::DeSurfaceCoupling& c) const {
+  const Overlap& o = c.deepest();
+  std::ostringstream os;
+  os.precision(4);
+  os << "node " << o.id_i << " overlaps the surface of FE part "
+     << fem_->model().parts[static_cast<size_t>(o.id_j)].id << " by " << o.depth << " (" << 100.0 * o.ratio
+     << " % of its radius; the surface's contact face lies half its thickness off the mid-surface)";
+  return os.str();
+}
+
+void World::check_initial_surface_overlaps(const coupling::DeSurfaceCoupling& c) {
+  if (c.deep_contacts() == 0) return;
+  const DeControl& de = sim_->model().de;
+  std::ostringstream os;
+  os << c.deep_contacts() << " initial overlap" << (c.deep_contacts() > 1 ? "s" : "")
+     << " of spheres with coupled surfaces deeper than PENTOL = " << 100.0 * de.pentol
+     << " % of the radius; the deepest: " << surface_overlap(c);
+  // Warned, not refused, however deep: a surface's normal still says which
+  // way out while the centre is off the mid-surface.
+  if (de.penchk == 1)
+    throw Error(Status::InvalidInput, os.str() + " (refused: PENCHK = 1 in *DEMFEM_DE_MODEL)");
+  warnings_.push_back(os.str() + " (they push apart at the first step; PENCHK = 1 refuses them)");
 }
 
 World::~World() = default;

@@ -16,6 +16,7 @@
 
 #include "demfem/base/status.hpp"
 #include "demfem/core/contact_model.hpp"
+#include "demfem/core/overlaps.hpp"
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/broad_phase.hpp"
 #include "demfem/coupling/convex_shape.hpp"
@@ -51,6 +52,12 @@ class DeSurfaceCoupling {
   Status add_forces(Simulation& dem, fem::Structure& fem);
 
   int64_t contacts() const { return contacts_; }  // sphere-patch contacts in the last call
+  // The deepest contact of the last call, by overlap / the sphere's radius
+  // (id_j: the FE part's id; ratio 0 when none), and how many were deeper
+  // than `deep_fraction` of the radius (set_deep_fraction; default PENTOL's 1 %).
+  const Overlap& deepest() const { return deepest_; }
+  int64_t deep_contacts() const { return deep_contacts_; }
+  void set_deep_fraction(double f) { deep_fraction_ = f; }
   int64_t searches() const { return searches_; }  // broad-phase searches so far
   size_t candidates() const { return cand_.pairs(); }
   const std::vector<SurfaceForce>& surface_forces() const { return part_force_; }
@@ -180,6 +187,11 @@ class DeSurfaceCoupling {
   std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
   Candidates remapped_, fresh_cand_;
   int64_t contacts_ = 0;
+  Overlap deepest_;
+  int64_t deep_contacts_ = 0;
+  double deep_fraction_ = 0.01;
+  // Records a contact's overlap for deepest() (a compare per contact).
+  void note_overlap(int64_t sphere, int32_t fem_part, double overlap, double r);
   std::string error_;
 };
 

@@ -107,6 +107,8 @@ class World {
   const OutputSchedule& output_schedule() const { return output_; }
   int64_t surface_contacts() const;
   const std::string& last_error() const { return error_; }
+  // What the set-up found worth a word (initial penetrations).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Host {
@@ -144,6 +146,10 @@ class World {
   // kMaxSteps (an ENDTIM, a DTINIT or a modulus off by orders of magnitude).
   void check_run_length() const;
   static void check_node_ids(const WorldModel& m);
+  // "node 7 overlaps the surface of FE part 2 by ..." for c's deepest contact.
+  std::string surface_overlap(const coupling::DeSurfaceCoupling& c) const;
+  // The initial penetrations of a coupling's spheres (PENTOL, PENCHK).
+  void check_initial_surface_overlaps(const coupling::DeSurfaceCoupling& c);
   void place_hosts();
   void add_host_forces();
   void reset_host_forces();
@@ -159,6 +165,7 @@ class World {
   double stable_dt_ = 0.0;
   Clock glstat_clock_, states_clock_;
   std::string error_;
+  std::vector<std::string> warnings_;
   BeforeStep before_step_ = nullptr;
   void* before_step_user_ = nullptr;
 };
