@@ -22,8 +22,9 @@ def header(title, end_time, glstat, d3plot):
             "*LOAD_BODY_Z", "$     LCID        SF", "0,9.81"]
 
 
-def spheres(first, pid, origin, counts, spacing, radius, jitter=0.0):
-    """A lattice of spheres; `jitter` shifts every other row so they do not stack."""
+def spheres(first, pid, origin, counts, spacing, radius, jitter=0.0, keep=lambda x: True):
+    """A lattice of spheres; `jitter` shifts every other row so they do not stack;
+    only the centres `keep` accepts are kept."""
     nodes, elems = [], []
     k = first
     for i in range(counts[0]):
@@ -31,6 +32,8 @@ def spheres(first, pid, origin, counts, spacing, radius, jitter=0.0):
             for m in range(counts[2]):
                 dx = jitter * ((j + m) % 2)
                 x = (origin[0] + i * spacing + dx, origin[1] + j * spacing, origin[2] + m * spacing)
+                if not keep(x):
+                    continue
                 nodes.append(f"{k},{x[0]:.9g},{x[1]:.9g},{x[2]:.9g}")
                 elems.append(f"{k},{pid},0.0,0.0,{radius}")
                 k += 1
@@ -82,7 +85,16 @@ def hopper():
             elems.append(f"{e},1,{q[0]},{q[1]},{q[2]},{q[3]}")
             e += 1
     first = len(nodes) + 1
-    bead_nodes, bead_elems = spheres(first, 2, (-0.05, -0.05, 0.08), (9, 9, 10), 0.0105, 0.005, 0.002)
+    # Only spheres clear of the wall (its contact face lies half the 2 mm
+    # thickness inside): none starts overlapping the hopper.
+    slope = math.hypot(h, r_top - r_bot)
+
+    def inside(x):
+        rho = math.hypot(x[0], x[1])
+        outward = ((rho - r_bot) * h - x[2] * (r_top - r_bot)) / slope
+        return -outward > 0.005 + 0.001 + 0.0005
+
+    bead_nodes, bead_elems = spheres(first, 2, (-0.05, -0.05, 0.08), (9, 9, 10), 0.0105, 0.005, 0.002, inside)
     lines = header("spheres flowing out of a conical hopper", 0.6, 0.005, 0.02)
     lines += rigid_cards(1, "hopper", 0.002)
     lines += sphere_material_cards(2)

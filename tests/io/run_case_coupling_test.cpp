@@ -63,12 +63,15 @@ TEST_F(RunCaseCoupling, HopperDischargesThroughItsOrifice) {
   const Summary s = run_case(read_deck(example("hopper.k")), {dir.string(), false, nullptr});
   ASSERT_EQ(s.status, "ok") << s.message;
   EXPECT_EQ(s.couplings, 1);
+  // 798 spheres: the 9 x 9 x 10 lattice less the 12 that would start inside
+  // the hopper's wall.
+  ASSERT_EQ(s.particles, 798);
   std::vector<double> x, v;
-  last_spheres(dir, "000030", 810, x, v);
+  last_spheres(dir, "000030", 798, x, v);
   int below = 0;
-  for (size_t i = 0; i < 810; ++i) below += x[3 * i + 2] < 0.0;
+  for (size_t i = 0; i < 798; ++i) below += x[3 * i + 2] < 0.0;
   EXPECT_GT(below, 50) << "spheres flowed out of the orifice";
-  EXPECT_LT(below, 810) << "and the hopper holds the rest";
+  EXPECT_LT(below, 798) << "and the hopper holds the rest";
   const std::vector<std::string> rc = split(slurp(dir / "rcforc.csv"), '\n');
   ASSERT_GE(rc.size(), 3u);
   EXPECT_LT(std::stod(split(rc.back(), ',')[4]), 0.0) << "the grains push the hopper down";
