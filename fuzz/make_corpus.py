@@ -2,14 +2,16 @@
 """Writes the fuzz targets' seed corpus into fuzz/corpus/: every deck the
 tests hold as a raw string (R"(*KEYWORD ...)"), the small example decks,
 and a few programs of C API calls for capi_fuzz (first byte odd). Run it
-again when the tests' decks change; the files are committed."""
+again when the tests' decks change; the files are committed. Inputs a fuzzer
+found (found_*) are kept: each is a regression test the suite replays."""
 import pathlib, re, struct
 
 root = pathlib.Path(__file__).resolve().parent.parent
 out = root / "fuzz" / "corpus"
 out.mkdir(exist_ok=True)
 for old in out.glob("*"):
-    old.unlink()
+    if not old.name.startswith("found_"):  # inputs a fuzzer found: kept, regression tests
+        old.unlink()
 n = 0
 
 

@@ -17,6 +17,10 @@ std::string node(int64_t id) { return "node " + std::to_string(id); }
 
 constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 
+// x - x is 0 for a finite x and NaN for an inf or a NaN: a position that
+// overflowed (x += dt v with dt v = inf) is caught with the velocities.
+inline bool finite_fast(const Vec3& x) { return (x.x - x.x) + (x.y - x.y) + (x.z - x.z) == 0.0; }
+
 }  // namespace
 
 Simulation::Simulation(Model model, Particles particles, Loading loading, TimeControl time)
@@ -111,9 +115,9 @@ void Simulation::validate() const {
   const Domain& d = model_.domain;
   if (d.bounded)
     for (int k = 0; k < 3; ++k)
-      if (!(d.hi[k] > d.lo[k]))
-        throw Error(Status::InvalidInput,
-                    "*DEMFEM_DOMAIN: max must exceed min along " + std::string(1, "xyz"[k]));
+      if (!(d.hi[k] > d.lo[k]) || !std::isfinite(d.length(k)))
+        throw Error(Status::InvalidInput, "*DEMFEM_DOMAIN: max must exceed min along " +
+                                              std::string(1, "xyz"[k]) + ", by a finite length");
   for (size_t i = 0; i < n; ++i) {
     const int64_t id = p_.id[i];
     if (!(p_.radius[i] > 0.0) || !std::isfinite(p_.radius[i]))
@@ -263,7 +267,7 @@ Status Simulation::step(bool energy) {
       f[i] = t[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
-      non_finite |= !(v2 <= std::numeric_limits<double>::max());
+      non_finite |= !(v2 <= std::numeric_limits<double>::max()) | !finite_fast(x[i]);
       outside |= left(x[i]);
     }
   } else {
@@ -273,7 +277,7 @@ Status Simulation::step(bool energy) {
       f[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
-      non_finite |= !(v2 <= std::numeric_limits<double>::max());
+      non_finite |= !(v2 <= std::numeric_limits<double>::max()) | !finite_fast(x[i]);
       outside |= left(x[i]);
     }
   }

@@ -151,6 +151,19 @@ TEST(BlowUpGuard, NanVelocityIsReportedNotDropped) {
   EXPECT_TRUE(contains(sim.last_error(), "node 2 has a non-finite position or velocity")) << sim.last_error();
 }
 
+// Found by capi_fuzz: a finite velocity times the step overflowed the
+// position to inf, which the check of the velocities let through; the
+// rebuild then made a NaN of it and cast it to a cell index.
+TEST(BlowUpGuard, PositionThatOverflowsIsReported) {
+  Model m = base_model();
+  Particles p;
+  test::add_sphere(p, m, 1, kR, {0, 0, 0}, {1e150, 0, 0});
+  test::add_sphere(p, m, 2, kR, {0, 0, 5 * kR});
+  Simulation sim(m, p, {}, test::fixed_step(1e160));
+  EXPECT_EQ(sim.step(), Status::NonFiniteState);
+  EXPECT_TRUE(contains(sim.last_error(), "node 1 has a non-finite position or velocity")) << sim.last_error();
+}
+
 TEST(BlowUpGuard, PositionsWrittenInsideAnotherSphereAreRefused) {
   Model m = base_model();
   Particles p;
