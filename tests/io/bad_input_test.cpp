@@ -46,6 +46,17 @@ Summary run(const std::string& text, const fs::path& dir, std::FILE* log = nullp
   return run_case(parse_deck(text, "bad.k"), {dir.string(), 0.0, log});
 }
 
+// The same, with what the run said (its warnings) in `said`.
+Summary run_logged(const std::string& text, const fs::path& dir, std::string& said) {
+  std::FILE* log = std::tmpfile();
+  const Summary s = run(text, dir, log);
+  std::rewind(log);
+  char buf[4096] = {};
+  said.assign(buf, std::fread(buf, 1, sizeof buf - 1, log));
+  std::fclose(log);
+  return s;
+}
+
 // next += interval never moved once next + interval == next: the run hung.
 TEST_F(BadInput, OutputIntervalBelowTheRoundingOfTimeEndsAndWritesEveryStep) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -137,14 +148,9 @@ TEST_F(BadInput, SpheresOnOneCentreAreRefused) {
 
 TEST_F(BadInput, InitialPenetrationsAreAWarningOrWithPenchkARefusal) {
   const std::string nodes = "1,0.0,0.0,1.0e-3\n2,1.5e-3,0.0,1.0e-3";  // 50 % of the radius
-  std::FILE* log = std::tmpfile();
-  const Summary s = run(deck("1.0e-3", "1.0e-5", "2.0e-4", "1,2500.0,1.0e7,0.3", nodes), dir, log);
+  std::string text;
+  const Summary s = run_logged(deck("1.0e-3", "1.0e-5", "2.0e-4", "1,2500.0,1.0e7,0.3", nodes), dir, text);
   EXPECT_EQ(s.status, "ok") << s.message;
-  std::rewind(log);
-  char buf[1024] = {};
-  const size_t n = std::fread(buf, 1, sizeof buf - 1, log);
-  std::fclose(log);
-  const std::string text(buf, n);
   EXPECT_TRUE(contains(text, "demfem: warning: 1 initial overlap deeper than PENTOL = 1 %")) << text;
   EXPECT_TRUE(contains(text, "nodes 1 and 2 overlap by 0.0005 (50 %")) << text;
   const Summary r = run(deck("1.0e-3", "1.0e-5", "2.0e-4", "1,2500.0,1.0e7,0.3", nodes,
@@ -274,13 +280,9 @@ grain
 )") + extra +
            "*END\n";
   };
-  std::FILE* log = std::tmpfile();
-  const Summary s = run(text(""), dir, log);
+  std::string said;
+  const Summary s = run_logged(text(""), dir, said);
   EXPECT_EQ(s.status, "ok") << s.message;
-  std::rewind(log);
-  char buf[2048] = {};
-  const std::string said(buf, std::fread(buf, 1, sizeof buf - 1, log));
-  std::fclose(log);
   EXPECT_TRUE(contains(said,
                        "demfem: warning: 1 initial overlap of spheres with coupled surfaces deeper than "
                        "PENTOL = 1 % of the radius; the deepest: node 10 overlaps the surface of FE part 1 "
