@@ -88,6 +88,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
   const uint8_t* __restrict image = nl.image.data();
   uint8_t* __restrict touching = nl.touching.data();
   Vec3* __restrict shear = nl.shear.data();
+  double* __restrict vn_prev = nl.vn_prev.data();
   Vec3* roll = nl.roll.data();
   double* twist = nl.twist.data();
   const Vec3* shift = nl.shift;
@@ -112,20 +113,32 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       const double rj = rad[j];
       const double rsum = ri + rj;
       const double reach = rsum + extra;
-      // Separated: the contact's history is forgotten.
+      auto model = [&]() -> const ContactModel& {
+        return Single ? m0 : models[static_cast<size_t>(part[i]) * np + part[j]];
+      };
+      // Separated: the contact's history is forgotten; a linear contact's
+      // dashpot gets its exit impulse (law/dashpot_step.hpp).
       auto forget = [&] {
-        if (touching[k]) {
-          touching[k] = 0;
-          shear[k] = {};
-          if (on.rolling) roll[k] = {};
-          if (on.twisting) twist[k] = 0.0;
+        if (!touching[k]) return;
+        touching[k] = 0;
+        shear[k] = {};
+        if (on.rolling) roll[k] = {};
+        if (on.twisting) twist[k] = 0.0;
+        if constexpr (L == NormalLaw::Linear) {
+          const double dist = std::sqrt(r2);
+          const Vec3 nij = (1.0 / dist) * d;
+          const double kb_i = Single ? bulk0 : bulk[part[i]], kb_j = Single ? bulk0 : bulk[part[j]];
+          const double fe = linear_exit_force(model(), kb_i * ri, kb_j * rj, 1.0 / (imi + inv_mass[j]),
+                                              dist - rsum, dot(vi - v[j], nij), dt);
+          fi += fe * nij;
+          f[j] -= fe * nij;
         }
       };
       if (r2 >= reach * reach) {
         forget();
         continue;
       }
-      const ContactModel& m = Single ? m0 : models[static_cast<size_t>(part[i]) * np + part[j]];
+      const ContactModel& m = model();
       if (r2 >= rsum * rsum) {
         // in reach of a capillary bridge only
         forget();
@@ -158,6 +171,11 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       if constexpr (L == NormalLaw::Linear) {
         in.kr_i = (Single ? bulk0 : bulk[part[i]]) * ri;
         in.kr_j = (Single ? bulk0 : bulk[part[j]]) * rj;
+      }
+      in.first = !touching[k];
+      if constexpr (L == NormalLaw::Linear) {
+        in.vn_prev = vn_prev[k];
+        vn_prev[k] = in.vn;
       }
       touching[k] = 1;
       ++st.contacts;
@@ -214,17 +232,23 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     const double s = dot(p.x[i] - wall.point, nrm);
     const double overlap = ri - s;
     st.deep = std::max(st.deep, overlap - kDeepOverlap * ri);
+    const int32_t a = p.part[i];
+    const ContactModel& m = cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]];
     if (overlap <= 0.0) {
       if (wc.touching[c]) {
         wc.touching[c] = 0;
         wc.shear[c] = {};
         if (wc.rolling) wc.roll[c] = {};
         if (wc.twisting) wc.twist[c] = 0.0;
+        // the exit impulse of a linear contact's dashpot (law/dashpot_step.hpp)
+        if constexpr (L == NormalLaw::Linear)
+          p.f[i] += linear_exit_force(m, cp.bulk[static_cast<size_t>(a)] * ri,
+                                      std::numeric_limits<double>::infinity(), p.mass(i), -overlap,
+                                      dot(p.v[i], nrm), dt) *
+                    nrm;
       }
       continue;
     }
-    const int32_t a = p.part[i];
-    const ContactModel& m = cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]];
     // A wall is a partner of infinite radius and mass, at rest.
     ContactInput in;
     in.n = nrm;
@@ -243,6 +267,11 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     on.tangential = on.tangential && m.mu > 0.0;
     on.capillary = false;
     in.w_rel = wi;
+    in.first = !wc.touching[c];
+    if constexpr (L == NormalLaw::Linear) {
+      in.vn_prev = wc.vn_prev[c];
+      wc.vn_prev[c] = in.vn;
+    }
     wc.touching[c] = 1;
     ++st.contacts;
     auto slip = [&] { return vr - in.vn * nrm - cross(lever * wi, nrm); };

@@ -281,6 +281,7 @@ void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t
   const size_t n = rows.size() - 1, np = partners.size();
   touching.assign(np, 0);
   shear.assign(np, Vec3{});
+  vn_prev.assign(history.normal_velocity ? np : 0, 0.0);
   roll.assign(history.rolling ? np : 0, Vec3{});
   twist.assign(history.twisting ? np : 0, 0.0);
   size_t c = 0;
@@ -290,6 +291,7 @@ void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t
         if (partners[k] != live.pair[c].j) continue;
         touching[k] = 1;
         shear[k] = live.shear[c];
+        if (history.normal_velocity) vn_prev[k] = live.vn_prev[c];
         if (history.rolling) roll[k] = live.roll[c];
         if (history.twisting) twist[k] = live.twist[c];
         break;
@@ -316,6 +318,7 @@ NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,
       if (nj == kInvalid) continue;
       live.pair.push_back({ni, nj});
       live.shear.push_back(shear[k]);
+      if (history.normal_velocity) live.vn_prev.push_back(vn_prev[k]);
       if (history.rolling) live.roll.push_back(roll[k]);
       if (history.twisting) live.twist.push_back(twist[k]);
     }
@@ -331,6 +334,7 @@ NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,
   for (uint32_t k : order) {
     sorted.pair.push_back(live.pair[k]);
     sorted.shear.push_back(live.shear[k]);
+    if (history.normal_velocity) sorted.vn_prev.push_back(live.vn_prev[k]);
     if (history.rolling) sorted.roll.push_back(live.roll[k]);
     if (history.twisting) sorted.twist.push_back(live.twist[k]);
   }
@@ -343,6 +347,7 @@ void NeighbourList::release() {
   std::vector<uint8_t>().swap(image);
   std::vector<uint8_t>().swap(touching);
   std::vector<Vec3>().swap(shear);
+  std::vector<double>().swap(vn_prev);
   std::vector<Vec3>().swap(roll);
   std::vector<double>().swap(twist);
 }

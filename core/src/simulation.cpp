@@ -52,6 +52,7 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   nl_.extra_range = cp_.capillary_reach(rmax);
   nl_.history.rolling = wc_.rolling = cp_.options.rolling;
   nl_.history.twisting = wc_.twisting = cp_.options.twisting;
+  nl_.history.normal_velocity = cp_.law == NormalLaw::Linear;
   half_skin_ = 0.5 * nl_.skin;
   for (int k = 0; k < 3; ++k) {
     const bool open = !model_.domain.bounded || model_.domain.periodic[k];

@@ -21,6 +21,7 @@ void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& wall
   const size_t m = new_sphere.size();
   std::vector<uint8_t> new_touching(m, 0);
   std::vector<Vec3> new_shear(m), new_roll(rolling ? m : 0);
+  std::vector<double> new_vn_prev(m, 0.0);
   std::vector<double> new_twist(twisting ? m : 0);
 
   if (!touching.empty()) {
@@ -39,6 +40,7 @@ void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& wall
         if (new_wall[kn] != wall[k]) continue;
         new_touching[kn] = 1;
         new_shear[kn] = shear[k];
+        new_vn_prev[kn] = vn_prev[k];
         if (rolling) new_roll[kn] = roll[k];
         if (twisting) new_twist[kn] = twist[k];
       }
@@ -48,6 +50,7 @@ void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& wall
   wall.swap(new_wall);
   touching.swap(new_touching);
   shear.swap(new_shear);
+  vn_prev.swap(new_vn_prev);
   roll.swap(new_roll);
   twist.swap(new_twist);
 }

@@ -61,18 +61,24 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
   in.w_rel = p.w[i];
   ContactResult res;
   // The spring of the old contact nearest in direction, if any.
+  // No such contact: this is the first step of one (the dashpot's onset,
+  // law/dashpot_step.hpp; its exit impulse is not applied to surfaces yet).
   double best = kHistoryCos;
+  in.first = true;
   for (auto it = h0; it != h1; ++it)
     if (dot(it->normal, n) > best) {
       best = dot(it->normal, n);
       res.shear = it->shear;
       res.roll = it->roll;
+      in.vn_prev = it->vn;
+      in.first = false;
     }
   const ContactModel& m = models_[a * surface_of_part_.size() + static_cast<size_t>(k.fem_part)];
   double twist_off = 0.0;  // a coupling has no twisting resistance
   const ContactForces c = evaluate<L>(
       m, options_, in, [&] { return vt; }, &res.shear, &res.roll, &twist_off, 0, dt, false);
   res.force = c.force;
+  res.vn = in.vn;
   res.t_roll = c.m_roll;
   Vec3 torque;
   if (options_.tangential) torque -= k.lever * cross(n, c.ft);
@@ -194,7 +200,7 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
         st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
       }
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
-      next_history_.push_back({id, n, res.shear, res.roll});
+      next_history_.push_back({id, n, res.shear, res.roll, res.vn});
       note_overlap(id, seg_part_[s], overlap, r);
       ++contacts_;
     }
@@ -235,7 +241,7 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       mext[sr.node] += cross(c.point - xn[sr.node], -res.force) - res.t_roll;
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
       on_part.force -= res.force;
-      next_history_.push_back({id, c.normal, res.shear, res.roll});
+      next_history_.push_back({id, c.normal, res.shear, res.roll, res.vn});
       note_overlap(id, sr.part, c.depth, r);
       ++contacts_;
     }

@@ -33,8 +33,16 @@ ContactInput input() {
   in.r_i = in.r_j = 2.0 * kR;
   in.kr_i = in.kr_j = kKr;
   in.w_rel = kW;
+  // a contact already on (not its first step) at a steady vn
+  in.first = false;
+  in.vn_prev = kVn;
   return in;
 }
+
+// The normal velocity the linear law's dashpot takes (law/dashpot_step.hpp):
+// at a steady vn, half a step of the spring's change over the drift,
+// `tangent` (-vn dt).
+double vn_end(double tangent) { return kVn + 0.5 * kDt * tangent * (-kVn * kDt) / kM; }
 
 struct History {
   Vec3 shear, roll;
@@ -74,8 +82,10 @@ TEST(ContactModel, LinearNormalAloneIsSpringAndDashpot) {
   History h;
   const ContactForces f = call<NormalLaw::Linear>(m, {}, h);
   // Fn = Kn d - NDAMP 2 sqrt(m* Kn) vn = 25 * 2e-5 + 0.3 * 2 sqrt(5e-5) * 0.1 = 5e-4 + 4.2426e-4
-  const double fn = kKn * kD - 0.3 * crit(kKn) * kVn;
-  EXPECT_NEAR(fn, 9.242640687119285e-4, 1e-16);
+  const double fn_half = kKn * kD - 0.3 * crit(kKn) * kVn;
+  EXPECT_NEAR(fn_half, 9.242640687119285e-4, 1e-16);
+  // the dashpot at the end of the step: vn_end = vn + dt/2 Kn (-vn dt) / m*
+  const double fn = kKn * kD - 0.3 * crit(kKn) * vn_end(kKn);
   EXPECT_NEAR(f.fn, fn, 1e-16);
   expect_vec(f.force, fn * kN, 1e-16);
   EXPECT_NEAR(f.energy_n, 0.5 * kKn * kD * kD, 1e-24);  // 5e-9 J
@@ -84,6 +94,42 @@ TEST(ContactModel, LinearNormalAloneIsSpringAndDashpot) {
   expect_vec(h.shear, {}, 0.0);  // the springs are left alone
   expect_vec(h.roll, {}, 0.0);
   EXPECT_EQ(h.twist, 0.0);
+}
+
+TEST(ContactModel, FirstStepOfALinearContactWeightsItsDashpot) {
+  const ContactModel m = make_contact_model(coefficients(0, 0, 0, 0.3, 0.2, 1.0), kNormk, kShearK, kY, kG);
+  History h;
+  ContactInput in = input();
+  in.first = true;
+  in.vn_prev = 123.0;              // not read on a first step
+  in.overlap = 0.25 * -kVn * kDt;  // touched a quarter of a drift ago: weight 3/4
+  const ContactForces f = call<NormalLaw::Linear>(m, {}, h, in);
+  // the spring's whole force is its change: vn_end = vn + dt/2 Kn d / m*
+  const double vn1 = kVn + 0.5 * kDt * kKn * in.overlap / kM;
+  EXPECT_NEAR(f.fn, kKn * in.overlap - 0.75 * 0.3 * crit(kKn) * vn1, 1e-18);
+  // Hertz's dashpot vanishes at first touch: no weight, and the half-step
+  // velocity (COR 0.5)
+  const ContactModel mh = make_contact_model(coefficients(0, 0, 0, 0.3, 0.2, 0.5), kNormk, kShearK, kY, kG);
+  const ContactForces hz = call<NormalLaw::Hertz>(mh, {}, h, in);
+  const double a = std::sqrt(kR * in.overlap);
+  const double kn = 4.0 / 3.0 * kY * a;
+  const double gn = -2.0 * std::sqrt(5.0 / 6.0) * law::hertz_beta(0.5) * std::sqrt(2.0 * kY * a * kM);
+  ASSERT_GT(gn, 0.0);
+  EXPECT_NEAR(hz.fn, kn * in.overlap - gn * kVn, 1e-18);
+}
+
+TEST(ContactModel, LinearExitForceCompletesTheLastDashpot) {
+  const ContactModel m = make_contact_model(coefficients(0, 0, 0, 0.3, 0.2, 1.0), kNormk, kShearK, kY, kG);
+  // separating at 0.1 m/s, a quarter drift apart: in contact 3/4 of the
+  // drift, so 1/4 of the dashpot force Dn vn more, pulling back
+  const double fe = linear_exit_force(m, kKr, kKr, kM, 0.25 * 0.1 * kDt, 0.1, kDt);
+  EXPECT_NEAR(fe, -0.25 * 0.3 * crit(kKn) * 0.1, 1e-18);
+  // undamped, approaching or far apart: nothing
+  const ContactModel undamped =
+      make_contact_model(coefficients(0, 0, 0, 0.0, 0.2, 1.0), kNormk, kShearK, kY, kG);
+  EXPECT_EQ(linear_exit_force(undamped, kKr, kKr, kM, 0.25 * 0.1 * kDt, 0.1, kDt), 0.0);
+  EXPECT_EQ(linear_exit_force(m, kKr, kKr, kM, 0.25 * 0.1 * kDt, -0.1, kDt), 0.0);
+  EXPECT_NEAR(linear_exit_force(m, kKr, kKr, kM, 1.0, 0.1, kDt), 0.5 * 0.3 * crit(kKn) * 0.1, 1e-18);
 }
 
 TEST(ContactModel, LinearAgainstARigidPartnerTakesItsOwnStiffness) {
@@ -201,7 +247,7 @@ TEST(ContactModel, HertzNormalWithRestitutionDamping) {
   const HertzRef r = hertz_ref(law::hertz_beta(0.5));
   // NDAMP does not act with Hertz: COR does.
   EXPECT_NEAR(r.kn, 732.6007326007325, 1e-9);
-  EXPECT_NEAR(f.fn, r.kn * kD - r.gn * kVn, 1e-15);
+  EXPECT_NEAR(f.fn, r.kn * kD - r.gn * kVn, 1e-15);      // the half-step velocity
   EXPECT_NEAR(f.energy_n, 0.4 * r.kn * kD * kD, 1e-22);  // 8/15 Y* sqrt(R*) d^(5/2)
   expect_vec(f.force, f.fn * kN, 1e-16);
 }
@@ -253,7 +299,7 @@ TEST(ContactModel, SfpScalesTheSpringsAndKeepsTheDampingRatio) {
   // Linear: Kn x 4, Dn x 2 (sqrt(4)), so the fraction of critical stays 0.3.
   const ContactForces ln =
       call<NormalLaw::Linear>(make_contact_model(c, kNormk, kShearK, kY, kG, 4.0), {}, h2);
-  EXPECT_NEAR(ln.fn, 4.0 * kKn * kD - 0.3 * crit(4.0 * kKn) * kVn, 1e-16);
+  EXPECT_NEAR(ln.fn, 4.0 * kKn * kD - 0.3 * crit(4.0 * kKn) * vn_end(4.0 * kKn), 1e-16);
 }
 
 TEST(ContactModel, ZeroCoefficientsGiveZeroTorquesWhenTheSubModelsRun) {

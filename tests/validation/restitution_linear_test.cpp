@@ -12,10 +12,9 @@
 // (the classical result for the linear spring-dashpot; see e.g. Schaefer, Dippel & Wolf,
 // J. Phys. I France 6 (1996) 5).
 //
-// Tolerance: 1 % on e (and on T). The fixed step is T / 2000: velocity Verlet evaluates
-// the dashpot with the half-step velocity, an error on e that is first order in dt
-// (measured 0.44 % for z = 0.5 at T / 1000, so ~2 % at T / 200, too coarse for 1 %;
-// 0.22 % at this step).
+// Tolerance: 1 % on e (and on T). The fixed step is T / 2000, so that the contact
+// time is resolved to 0.05 %; restitution_default_step_test.cpp checks e at the
+// automatic step (about T / 22).
 #include <gtest/gtest.h>
 
 #include <cmath>

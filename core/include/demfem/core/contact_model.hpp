@@ -24,6 +24,7 @@
 
 #include "demfem/base/vec3.hpp"
 #include "demfem/core/law/capillary.hpp"
+#include "demfem/core/law/dashpot_step.hpp"
 #include "demfem/core/law/normal_hertz.hpp"
 #include "demfem/core/law/normal_linear.hpp"
 #include "demfem/core/law/rolling_epsd2.hpp"
@@ -83,6 +84,10 @@ struct ContactInput {
   double r_i = 0.0, r_j = 0.0;    // radii (cohesion)
   double kr_i = 0.0, kr_j = 0.0;  // linear law: bulk modulus x radius of each side (inf: rigid partner)
   Vec3 w_rel;                     // w_i - w_j (rolling, twisting)
+  // History (law/dashpot_step.hpp, the linear law): the contact's first
+  // step, and its vn a step before (ignored on the first step).
+  bool first = false;
+  double vn_prev = 0.0;
 };
 
 // What the model gives back: forces and torques on i (j gets the opposite).
@@ -122,7 +127,22 @@ template <NormalLaw L, class Slip>
     sd = law::hertz_contact(m.hertz, sqrt_rd, in.m_eff);
     if (energy) out.energy_n = law::HertzNormal{sd.kn, sd.gn}.energy(in.overlap);
   }
-  const double fn = sd.kn * in.overlap - sd.gn * in.vn;
+  // The linear law's dashpot at the end of the step, weighted on the
+  // contact's first step (law/dashpot_step.hpp). The spring's change over
+  // the last drift: all of it on the first step, else Kn times the overlap
+  // closed, -vn dt. Hertz's dashpot takes the half-step velocity.
+  double fn;
+  if constexpr (L == NormalLaw::Linear) {
+    const double spring = sd.kn * in.overlap;
+    fn = spring;
+    if (sd.gn != 0.0) {
+      const double change = in.first ? spring : sd.kn * (-in.vn * dt);
+      const double vn = law::dashpot_velocity(in.vn, in.first ? in.vn : in.vn_prev, change, in.m_eff, dt);
+      fn -= (in.first ? sd.gn * law::onset_weight(in.overlap, in.vn, dt) : sd.gn) * vn;
+    }
+  } else {
+    fn = sd.kn * in.overlap - sd.gn * in.vn;
+  }
   out.fn = fn;
   double fn_total = fn;
   if (on.capillary) fn_total -= m.cohesion_at_contact(in.r_i, in.r_j);
@@ -136,6 +156,19 @@ template <NormalLaw L, class Slip>
   if (on.twisting)
     out.m_twist = law::twisting_torque(twist[k], dot(in.w_rel, in.n), sd.kt, sd.gt, sqrt_rd, m.frict, fn, dt);
   return out;
+}
+
+// The first step apart of a linear contact (law/dashpot_step.hpp): the
+// normal force on i (< 0 pulls it back) that completes the impulse of the
+// last contact step's dashpot; 0 for an undamped pair or one not
+// separating. gap > 0 the distance apart, vn > 0 the separating velocity.
+inline double linear_exit_force(const ContactModel& m, double kr_i, double kr_j, double m_eff, double gap,
+                                double vn, double dt) {
+  const double w = law::exit_weight(gap, vn, dt);
+  if (w == 0.0 || m.linear.ndamp == 0.0) return 0.0;
+  const law::SpringDashpots sd =
+      law::linear_contact(m.linear, law::linear_stiffness(kr_i, kr_j, m.normk), m_eff);
+  return -w * sd.gn * vn;
 }
 
 // The coefficients a pair's model is built from, resolved: the global

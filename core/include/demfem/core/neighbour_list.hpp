@@ -34,6 +34,7 @@ inline constexpr uint8_t kNoImage = 13;
 struct PairHistory {
   bool rolling = false;
   bool twisting = false;
+  bool normal_velocity = false;  // the linear law's dashpot (law/dashpot_step.hpp)
 };
 
 class NeighbourList {
@@ -43,6 +44,7 @@ class NeighbourList {
   std::vector<uint8_t> image;       // [pairs] periodic image code of j (0..26)
   std::vector<uint8_t> touching;    // [pairs] 1 while in contact (history is live)
   std::vector<Vec3> shear;          // [pairs] tangential spring
+  std::vector<double> vn_prev;      // [pairs] normal velocity of the last contact step (if normal_velocity)
   std::vector<Vec3> roll;           // [pairs] rolling torque spring (if rolling)
   std::vector<double> twist;        // [pairs] twist angle (if twisting)
   Vec3 shift[27];                   // periodic image shifts
@@ -71,7 +73,7 @@ class NeighbourList {
     };
     std::vector<Pair> pair;
     std::vector<Vec3> shear, roll;
-    std::vector<double> twist;
+    std::vector<double> twist, vn_prev;
   };
   Live save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new) const;
   // The history arrays of the new rows, with the live contacts' springs.

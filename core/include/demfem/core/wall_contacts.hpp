@@ -15,6 +15,7 @@ class WallContacts {
   std::vector<uint16_t> wall;     // [candidates] index into Model::walls
   std::vector<uint8_t> touching;  // [candidates]
   std::vector<Vec3> shear;        // [candidates]
+  std::vector<double> vn_prev;    // [candidates] normal velocity of the last contact step
   std::vector<Vec3> roll;         // [candidates] (if rolling)
   std::vector<double> twist;      // [candidates] (if twisting)
   bool rolling = false, twisting = false;

@@ -83,6 +83,7 @@ class DeSurfaceCoupling {
     int64_t id;  // sphere id
     Vec3 normal;
     Vec3 shear, roll;
+    double vn;  // normal velocity (the dashpot's, law/dashpot_step.hpp)
   };
   using HistoryIt = std::vector<History>::const_iterator;
   // One contact seen from the surface: normal (toward the sphere), overlap,
@@ -98,6 +99,7 @@ class DeSurfaceCoupling {
   struct ContactResult {
     Vec3 force, t_roll;  // on the sphere (t_roll: its rolling resistance)
     Vec3 shear, roll;    // the springs after the step
+    double vn = 0.0;     // the normal velocity of this step
   };
   // What one call works on (add_forces' views of both sides).
   struct Step {
