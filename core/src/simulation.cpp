@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "demfem/core/spatial_sort.hpp"
@@ -88,6 +89,9 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   }
   for (size_t i = 0; i < p_.size(); ++i) p_.f[i] = p_.t[i] = {};
   compute_forces(true);
+  for (const Material& m : model_.materials)
+    if (std::optional<std::string> w = rule::implausible_material(m.id, m.youngs, m.density))
+      warnings_.push_back(*w);
   check_initial_overlaps();
 }
 

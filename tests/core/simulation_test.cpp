@@ -56,6 +56,20 @@ TEST(SimulationValidation, NegativeRadius) {
   EXPECT_TRUE(contains(msg, "radius")) << msg;
 }
 
+TEST(SimulationValidation, WaveSpeedNoSolidHasIsWarnedNamingTheMaterial) {
+  Model m = base_model();
+  m.materials[0].youngs = 1e-90;  // legal, but a step longer than any run
+  Particles p;
+  test::add_sphere(p, m, 1, kR, {0, 0, 0});
+  const Simulation sim(m, p);
+  ASSERT_EQ(sim.warnings().size(), 1u);
+  EXPECT_TRUE(contains(sim.warnings()[0], "material " + std::to_string(m.materials[0].id))) << sim.warnings()[0];
+  EXPECT_TRUE(contains(sim.warnings()[0], "wave speed")) << sim.warnings()[0];
+  // and a real one is not
+  const Simulation ok(base_model(), p);
+  EXPECT_TRUE(ok.warnings().empty());
+}
+
 TEST(SimulationValidation, NanPosition) {
   const Model m = base_model();
   Particles p;

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace demfem::world {
@@ -87,6 +88,11 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
   // The coupling forces of t = 0, so that the first kick feels them.
   const DeControl& de = sim_->model().de;
   warnings_ = sim_->warnings();
+  if (fem_)  // a *MAT_NULL surface has no mass: no wave speed to judge
+    for (const fem::Material& m : fem_->model().materials)
+      if (m.kind != fem::MaterialKind::Null)
+        if (std::optional<std::string> w = rule::implausible_material(m.id, m.youngs, m.density))
+          warnings_.push_back(*w);
   for (coupling::DeSurfaceCoupling& c : couplings_) {
     c.set_deep_fraction(de.pentol);
     if (c.add_forces(*sim_, *fem_) != Status::Ok) throw Error(Status::InvalidInput, c.last_error());

@@ -6,8 +6,10 @@
 // [0, 1]"), the C API names its struct member (def->ndamp).
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace demfem {
@@ -42,6 +44,25 @@ inline FieldCheck positive(const char* field, double v) {
 inline FieldCheck within(const char* field, double v, double lo, double hi, const char* range) {
   if (!(v > lo && v < hi)) return FieldError{field, std::string("must lie in ") + range};
   return std::nullopt;
+}
+
+// Values that pass their rules but that no material has, in any consistent
+// unit system: a wave speed sqrt(E / RO) outside [1e-7, 1e9] length per time.
+// Solids run from about 1 (gels) to 1.2e4 m/s (diamond); LS-DYNA's unit
+// systems scale that number by 1e-4 (cm, microsecond) to 1e3 (mm, second),
+// and DEM runs soften moduli by up to 1e4 (1e2 on the speed). Beyond, a value
+// is almost surely a typo or a unit slip (E = 1e-90 gives a step longer than
+// the run). A warning, not a refusal: the run itself is legal.
+inline constexpr double kWaveSpeedMin = 1e-7, kWaveSpeedMax = 1e9;
+inline std::optional<std::string> implausible_material(int64_t id, double youngs, double density) {
+  const double c = std::sqrt(youngs / density);
+  if (c >= kWaveSpeedMin && c <= kWaveSpeedMax) return std::nullopt;
+  std::ostringstream os;
+  os << "material " << id << ": E = " << youngs << " and RO = " << density
+     << " give a wave speed sqrt(E/RO) of " << c
+     << " length/time units, outside [1e-7, 1e9]: no solid has it in any consistent unit system (a typo or "
+     << "a unit slip?)";
+  return os.str();
 }
 
 }  // namespace rule
