@@ -24,19 +24,13 @@
 namespace demfem {
 namespace {
 
-constexpr double kRho = 2500.0;  // kg/m^3
-constexpr double kE = 1.0e8;     // Pa
-constexpr double kNu = 0.3;
-constexpr double kR = 0.01;  // m
-constexpr double kV = 0.5;   // approach speed, m/s
+using namespace validation::impact;
 constexpr int kPhases = 16;  // first touches per step tried
-
-double expected_restitution(double z) { return std::exp(-std::numbers::pi * z / std::sqrt(1.0 - z * z)); }
 
 Model linear_model(double z, bool wall) {
   Model m = test::one_material(kRho, kE, kNu);
   m.de.law = NormalLaw::Linear;
-  m.de.normk = 0.01;
+  m.de.normk = kNormk;
   m.de.ndamp = z;
   m.de.fric = 0.0;
   if (wall) {
@@ -95,7 +89,7 @@ class DefaultStepRestitution : public ::testing::TestWithParam<std::tuple<bool, 
 TEST_P(DefaultStepRestitution, WithinOnePercentAtEveryPhase) {
   const auto [wall, z] = GetParam();
   const double dt = make_impact(z, wall, 1.0).dt();  // the step does not depend on the gap
-  const double e = expected_restitution(z);
+  const double e = linear_restitution(z);
   double worst_lo = 0.0, worst_hi = 0.0;
   for (int k = 0; k < kPhases; ++k) {
     // the first touch falls (k + 0.5) / kPhases of a step into the 3rd drift

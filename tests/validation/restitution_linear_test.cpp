@@ -28,15 +28,8 @@
 namespace demfem {
 namespace {
 
-constexpr double kRho = 2500.0;  // kg/m^3
-constexpr double kE = 1.0e8;     // Pa
-constexpr double kNu = 0.3;
-constexpr double kR = 0.01;  // m
-constexpr double kV = 0.5;   // approach speed, m/s
-constexpr double kNormk = 0.01;
+using namespace validation::impact;
 constexpr double kStepsPerContact = 2000.0;
-
-double expected_restitution(double z) { return std::exp(-std::numbers::pi * z / std::sqrt(1.0 - z * z)); }
 
 double contact_duration(double kn, double m_eff, double z) {
   return std::numbers::pi / (std::sqrt(kn / m_eff) * std::sqrt(1.0 - z * z));
@@ -110,7 +103,7 @@ TEST_P(LinearRestitution, SphereSphere) {
     return q.v[b].x - q.v[a].x;
   };
   const Outcome o = run_impact(sim, rel_vn);
-  const double e = expected_restitution(z);
+  const double e = linear_restitution(z);
   std::printf(
       "sphere-sphere z=%.2f: e = %.6f (analytic %.6f, error %.3f %%), T = %.6g s (analytic %.6g, error %.3f "
       "%%)\n",
@@ -147,7 +140,7 @@ TEST_P(LinearRestitution, SphereWall) {
   Simulation sim(m, p, {}, time);
   auto rel_vn = [](const Simulation& s) { return s.particles().v[0].z; };
   const Outcome o = run_impact(sim, rel_vn);
-  const double e = expected_restitution(z);
+  const double e = linear_restitution(z);
   std::printf(
       "sphere-wall   z=%.2f: e = %.6f (analytic %.6f, error %.3f %%), T = %.6g s (analytic %.6g, error %.3f "
       "%%)\n",

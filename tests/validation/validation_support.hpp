@@ -33,4 +33,21 @@ inline double relative_error(double measured, double expected) {
 // Unit vector.
 inline Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 
+// The head-on impact of the linear-law restitution tests
+// (restitution_linear_test.cpp at a fine step, restitution_default_step_test.cpp
+// at the automatic one): two spheres or a sphere and a wall.
+namespace impact {
+constexpr double kRho = 2500.0;  // kg/m^3
+constexpr double kE = 1.0e8;     // Pa
+constexpr double kNu = 0.3;
+constexpr double kR = 0.01;  // m
+constexpr double kV = 0.5;   // approach speed, m/s
+constexpr double kNormk = 0.01;
+
+// e = exp(-pi z / sqrt(1 - z^2)) of the linear spring-dashpot, z = NDAMP.
+inline double linear_restitution(double z) {
+  return std::exp(-3.14159265358979323846 * z / std::sqrt(1.0 - z * z));
+}
+}  // namespace impact
+
 }  // namespace demfem::validation

@@ -89,9 +89,9 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
   const DeControl& de = sim_->model().de;
   warnings_ = sim_->warnings();
   if (fem_)  // a *MAT_NULL surface has no mass: no wave speed to judge
-    for (const fem::Material& m : fem_->model().materials)
-      if (m.kind != fem::MaterialKind::Null)
-        if (std::optional<std::string> w = rule::implausible_material(m.id, m.youngs, m.density))
+    for (const fem::Material& mat : fem_->model().materials)
+      if (mat.kind != fem::MaterialKind::Null)
+        if (std::optional<std::string> w = rule::implausible_material(mat.id, mat.youngs, mat.density))
           warnings_.push_back(*w);
   for (coupling::DeSurfaceCoupling& c : couplings_) {
     c.set_deep_fraction(de.pentol);
