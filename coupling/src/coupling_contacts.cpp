@@ -60,9 +60,9 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
   const Vec3 vt = vrel - in.vn * n - belt_t - k.lever * cross(p.w[i], n);
   in.w_rel = p.w[i];
   ContactResult res;
-  // The spring of the old contact nearest in direction, if any.
-  // No such contact: this is the first step of one (the dashpot's onset,
-  // law/dashpot_step.hpp; its exit impulse is not applied to surfaces yet).
+  // The old contact nearest in direction gives its springs and its normal
+  // velocity; none: this is the contact's first step (the linear dashpot's
+  // onset, law/dashpot_step.hpp; surfaces get no exit impulse yet).
   double best = kHistoryCos;
   in.first = true;
   for (auto it = h0; it != h1; ++it)
