@@ -63,7 +63,8 @@ TEST(SimulationValidation, WaveSpeedNoSolidHasIsWarnedNamingTheMaterial) {
   test::add_sphere(p, m, 1, kR, {0, 0, 0});
   const Simulation sim(m, p);
   ASSERT_EQ(sim.warnings().size(), 1u);
-  EXPECT_TRUE(contains(sim.warnings()[0], "material " + std::to_string(m.materials[0].id))) << sim.warnings()[0];
+  EXPECT_TRUE(contains(sim.warnings()[0], "material " + std::to_string(m.materials[0].id)))
+      << sim.warnings()[0];
   EXPECT_TRUE(contains(sim.warnings()[0], "wave speed")) << sim.warnings()[0];
   // and a real one is not
   const Simulation ok(base_model(), p);
