@@ -233,7 +233,7 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     const double overlap = ri - s;
     st.deep = std::max(st.deep, overlap - kDeepOverlap * ri);
     const int32_t a = p.part[i];
-    const ContactModel& m = cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]];
+    auto model = [&]() -> const ContactModel& { return cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]]; };
     if (overlap <= 0.0) {
       if (wc.touching[c]) {
         wc.touching[c] = 0;
@@ -242,13 +242,14 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
         if (wc.twisting) wc.twist[c] = 0.0;
         // the exit impulse of a linear contact's dashpot (law/dashpot_step.hpp)
         if constexpr (L == NormalLaw::Linear)
-          p.f[i] += linear_exit_force(m, cp.bulk[static_cast<size_t>(a)] * ri,
+          p.f[i] += linear_exit_force(model(), cp.bulk[static_cast<size_t>(a)] * ri,
                                       std::numeric_limits<double>::infinity(), p.mass(i), -overlap,
                                       dot(p.v[i], nrm), dt) *
                     nrm;
       }
       continue;
     }
+    const ContactModel& m = model();
     // A wall is a partner of infinite radius and mass, at rest.
     ContactInput in;
     in.n = nrm;
