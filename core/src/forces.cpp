@@ -149,6 +149,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
           fi += F;
           f[j] -= F;
           ++st.bridges;
+          if (want_energy) st.capillary_energy += m.cohesion_energy(ri, rj, dist - rsum);
         }
         continue;
       }
@@ -212,6 +213,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       fi += c.force;
       f[j] -= c.force;
       st.elastic_energy += c.energy_n;
+      if (want_energy && on.capillary) st.capillary_energy += m.cohesion_energy(ri, rj, -in.overlap);
     }
     f[i] += fi;
     t[i] += ti;

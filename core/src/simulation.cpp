@@ -181,7 +181,10 @@ void Simulation::rebuild(bool force_sort) {
       if (region.active)
         for (int k = 0; k < 3; ++k)
           if (x[k] < region.lo[k] || x[k] > region.hi[k]) keep[i] = 0;
-      if (!keep[i]) removed_mass_ += p_.mass(i);
+      if (!keep[i]) {
+        removed_mass_ += p_.mass(i);
+        work_.removed += 0.5 * (p_.mass(i) * norm2(p_.v[i]) + p_.inertia(i) * norm2(p_.w[i]));
+      }
       kept += keep[i];
     }
     if (kept != old_n) {
@@ -257,6 +260,7 @@ Status Simulation::step(bool energy) {
   const double* __restrict ii = p_.inv_inertia.data();
   const Vec3 lo = keep_lo_, hi = keep_hi_;
   double vmax2 = 0.0;
+  Vec3 momentum;            // of the drift's velocities: the body load's work
   bool non_finite = false;  // std::max drops a NaN: this flag keeps it
   bool outside = false;
   // One pass: kick, drift, clear the force for the next evaluation, and
@@ -269,6 +273,7 @@ Status Simulation::step(bool energy) {
       v[i] += kick * (im[i] * f[i] + g);
       w[i] += (kick * ii[i]) * t[i];
       x[i] += dt_ * v[i];
+      momentum += (1.0 / im[i]) * v[i];
       f[i] = t[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
@@ -279,6 +284,7 @@ Status Simulation::step(bool energy) {
     for (size_t i = 0; i < n; ++i) {
       v[i] += kick * (im[i] * f[i] + g);
       x[i] += dt_ * v[i];
+      momentum += (1.0 / im[i]) * v[i];
       f[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
@@ -287,6 +293,7 @@ Status Simulation::step(bool energy) {
     }
   }
   started_ = true;
+  work_.body += dt_ * dot(g, momentum);
   if (non_finite) {
     for (size_t i = 0; i < n; ++i)
       if (!finite(x[i]) || !(norm2(v[i]) <= std::numeric_limits<double>::max())) {
@@ -364,7 +371,10 @@ bool Simulation::inject() {
     if (inj.inject(model_, t, dt_, p_, next_id_) == 0) continue;
     any = true;
     ++layout_changes_;
-    for (size_t i = before; i < p_.size(); ++i) p_.v[i] -= (0.5 * dt_) * g;
+    for (size_t i = before; i < p_.size(); ++i) {
+      work_.injected += 0.5 * (p_.mass(i) * norm2(p_.v[i]) + p_.inertia(i) * norm2(p_.w[i]));
+      p_.v[i] -= (0.5 * dt_) * g;
+    }
   }
   return any;
 }
@@ -405,7 +415,7 @@ Status Simulation::refresh() {
   } catch (const std::exception& e) {
     return fail(Status::OutOfMemory, std::string("neighbour list rebuild failed: ") + e.what());
   }
-  compute_forces(false);
+  compute_forces(true);  // the elastic energy too: the World's balance starts over here
   if (last_.deep > 0.0 || last_wall_.deep > 0.0)
     return fail(Status::InvalidArgument,
                 "the positions written put spheres inside each other or a wall: " +
@@ -450,6 +460,7 @@ Energies Simulation::energies() const {
     e.rotational += 0.5 * p_.inertia(i) * norm2(synchronous_w(i));
   }
   e.elastic = last_.elastic_energy;
+  e.capillary = last_.capillary_energy;
   return e;
 }
 

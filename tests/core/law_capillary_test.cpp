@@ -86,5 +86,33 @@ TEST(Capillary, ZeroBeyondRupture) {
   EXPECT_EQ(c.force(1.0), 0.0);
 }
 
+// The potential against the work of the independent force above, by
+// Simpson's rule from s to rupture (the energy that separates the pair).
+TEST(Capillary, PotentialIsTheWorkToRupture) {
+  for (const law::Capillary& c : {law::capillary(1e-3, 1e-3, kGamma, kCapvol, kAngle),
+                                  law::capillary(0.5e-3, 2e-3, kGamma, 0.05, 35.0)}) {
+    const bool equal = c.r_bar == 1e-3;
+    const double r1 = equal ? 1e-3 : 0.5e-3, r2 = equal ? 1e-3 : 2e-3;
+    const double capvol = equal ? kCapvol : 0.05, angle = equal ? kAngle : 35.0;
+    for (double s : {1e-6, 3e-5, 1e-4, 0.9 * c.rupture}) {
+      const int n = 20000;  // even
+      const double h = (c.rupture - s) / n;
+      double sum = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        const double f = rabinovich(r1, r2, kGamma, capvol, angle, s + k * h);
+        sum += (k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0)) * f;
+      }
+      const double work = sum * h / 3.0;  // integral of F (< 0) from s to rupture
+      EXPECT_NEAR(c.potential(s), work, 1e-9 * c.max_force * c.rupture) << "separation " << s;
+    }
+    EXPECT_EQ(c.potential(1.001 * c.rupture), 0.0);
+    EXPECT_NEAR(c.potential(c.rupture), 0.0, 1e-15 * c.max_force * c.rupture);
+    // Below contact the pull is F0: the potential falls by F0 per unit of overlap.
+    EXPECT_NEAR(c.potential(-1e-5) - c.potential(0.0), -1e-5 * c.max_force, 1e-12 * c.max_force * c.rupture);
+    // continuous at contact, with the slope F0 on either side
+    EXPECT_NEAR(c.potential(1e-15) - c.potential(0.0), 1e-15 * c.max_force, 1e-17 * c.max_force);
+  }
+}
+
 }  // namespace
 }  // namespace demfem

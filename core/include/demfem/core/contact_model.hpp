@@ -62,6 +62,11 @@ struct ContactModel {
   double cohesion_apart(double ri, double rj, double separation) const {
     return law::capillary(ri, rj, gamma, capvol, capang).force(separation);
   }
+  // The bridge's potential at separation s (< 0 overlapping; <= 0: it holds
+  // the pair), for the energy balance.
+  double cohesion_energy(double ri, double rj, double separation) const {
+    return law::capillary(ri, rj, gamma, capvol, capang).potential(separation);
+  }
 };
 
 // The optional sub-models a kernel runs, the same for every contact of one

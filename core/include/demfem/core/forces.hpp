@@ -42,9 +42,10 @@ struct ContactParameters {
 };
 
 struct ForceStats {
-  int64_t contacts = 0;         // touching pairs
-  int64_t bridges = 0;          // capillary bridges between separated spheres
-  double elastic_energy = 0.0;  // stored in the springs (only when asked)
+  int64_t contacts = 0;           // touching pairs
+  int64_t bridges = 0;            // capillary bridges between separated spheres
+  double elastic_energy = 0.0;    // stored in the springs (only when asked)
+  double capillary_energy = 0.0;  // the bridges' potential, <= 0 (only when asked)
   // max over the contacts of depth - kDeepOverlap * (the smaller radius):
   // positive when one is deeper than the blow-up guard allows (-inf: none).
   double deep = -std::numeric_limits<double>::infinity();

@@ -27,7 +27,19 @@ namespace demfem {
 struct Energies {
   double kinetic = 0.0;     // translational, 1/2 m v^2
   double rotational = 0.0;  // 1/2 I w^2
-  double elastic = 0.0;     // in the contact springs (from the last energy step)
+  double elastic = 0.0;     // in the contact springs and bonds (from the last energy step)
+  double capillary = 0.0;   // the capillary bridges' potential, <= 0 (from the last energy step)
+};
+
+// The work done on the spheres from outside their contacts since the start,
+// for the World's energy balance: the body loads' (each step m g . dx, with
+// the drift's own displacement), the kinetic energy the injections brought
+// in, and the kinetic energy the removed spheres took out (with the velocity
+// they left with, a half step old).
+struct DeWork {
+  double body = 0.0;
+  double injected = 0.0;
+  double removed = 0.0;
 };
 
 class Simulation {
@@ -85,6 +97,7 @@ class Simulation {
   int64_t bridges() const { return last_.bridges; }
   int64_t removed() const { return removed_; }  // left the domain or the active region
   double removed_mass() const { return removed_mass_; }
+  const DeWork& work() const { return work_; }
   // Spheres the injections (*DEFINE_DE_INJECTION) have put in, and their mass.
   int64_t injected() const;
   double injected_mass() const;
@@ -150,6 +163,7 @@ class Simulation {
   std::vector<uint32_t> layout_map_;
   bool layout_remappable_ = true;
   double removed_mass_ = 0.0;
+  DeWork work_;
   std::vector<Injector> injectors_;
   Bonds bonds_;
   int64_t next_id_ = 1;  // of the next injected sphere

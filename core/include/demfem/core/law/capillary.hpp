@@ -9,6 +9,13 @@
 //                    d_sp = sqrt(s^2 + 2 V / (pi r)) - s
 //   s > s_crit:      F = 0,  s_crit = (1 + theta/2) V^(1/3) (Lian et al. 1993)
 // F < 0 pulls the spheres together; theta = CAPANG in radians.
+// The bridge forms at any separation below s_crit, so it is a potential:
+// with a = 2 V / (pi r), F = -F0 (1 - s / sqrt(s^2 + a)) for 0 < s <= s_crit
+// integrates to the energy that holds the pair,
+//   U(s) = -F0 [(s_crit - sqrt(s_crit^2 + a)) - (s - sqrt(s^2 + a))]  (< 0),
+// 0 at rupture and U(0) + F0 s below contact (F0 = 2 pi GAMMA r cos(theta)):
+// the energy balance counts it, or a bridge's pull would look like energy
+// from nowhere.
 #include <cmath>
 #include <numbers>
 
@@ -26,6 +33,14 @@ struct Capillary {
     const double d_sp =
         std::sqrt(separation * separation + 2.0 * volume / (std::numbers::pi * r_bar)) - separation;
     return -max_force / (1.0 + separation / d_sp);
+  }
+  // U(s), with -dU/ds = force(s).
+  double potential(double separation) const {
+    if (separation > rupture) return 0.0;
+    const double a = 2.0 * volume / (std::numbers::pi * r_bar);
+    const double at_rupture = rupture - std::sqrt(rupture * rupture + a);
+    if (separation <= 0.0) return -max_force * (at_rupture + std::sqrt(a)) + max_force * separation;
+    return -max_force * (at_rupture - (separation - std::sqrt(separation * separation + a)));
   }
 };
 
