@@ -76,9 +76,11 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
   const ContactModel& m = models_[a * surface_of_part_.size() + static_cast<size_t>(k.fem_part)];
   double twist_off = 0.0;  // a coupling has no twisting resistance
   const ContactForces c = evaluate<L>(
-      m, options_, in, [&] { return vt; }, &res.shear, &res.roll, &twist_off, 0, dt, false);
+      m, options_, in, [&] { return vt; }, &res.shear, &res.roll, &twist_off, 0, dt, true);
   res.force = c.force;
   res.vn = in.vn;
+  res.energy = c.energy_n + c.energy_t;
+  res.belt_power = dot(c.force, belt_t);
   res.t_roll = c.m_roll;
   Vec3 torque;
   if (options_.tangential) torque -= k.lever * cross(n, c.ft);
@@ -198,7 +200,10 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
         fext[node] -= w * force;
         mext[node] += w * moment;
         st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
+        reactions_.push_back({static_cast<uint32_t>(node), -w * force, w * moment});
       }
+      elastic_energy_ += res.energy;
+      st.belt_power += res.belt_power;
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
       next_history_.push_back({id, n, res.shear, res.roll, res.vn});
       note_overlap(id, seg_part_[s], overlap, r);
@@ -237,9 +242,13 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       // The reaction at the contact point, carried to the body through one
       // of its nodes with the moment that moves it there; the rolling
       // resistance's reaction as a moment.
+      const Vec3 moment = cross(c.point - xn[sr.node], -res.force) - res.t_roll;
       fext[sr.node] -= res.force;
-      mext[sr.node] += cross(c.point - xn[sr.node], -res.force) - res.t_roll;
+      mext[sr.node] += moment;
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
+      reactions_.push_back({static_cast<uint32_t>(sr.node), -res.force, moment});
+      elastic_energy_ += res.energy;
+      st.belt_power += res.belt_power;
       on_part.force -= res.force;
       next_history_.push_back({id, c.normal, res.shear, res.roll, res.vn});
       note_overlap(id, sr.part, c.depth, r);
@@ -258,8 +267,27 @@ void DeSurfaceCoupling::note_overlap(int64_t sphere, int32_t fem_part, double ov
   deepest_.ratio = ratio;
 }
 
+void DeSurfaceCoupling::count_first_half_work(const fem::Structure& fem, double dt) {
+  // The last call's forces drove the step just taken: the first half of
+  // their work, with its velocities (the structure counted it the same way).
+  // No step since (a host moved spheres): they were never applied.
+  if (fem.steps() != reactions_fem_step_) {
+    const std::vector<Vec3>& v = fem.velocities();
+    const std::vector<Vec3>& w = fem.angular_velocities();
+    double power = 0.0;
+    for (const Reaction& r : reactions_) power += dot(r.force, v[r.node]) + dot(r.moment, w[r.node]);
+    work_on_surface_ += 0.5 * dt * power;
+    belt_work_ += 0.5 * dt * belt_power_;
+  }
+  reactions_.clear();
+  reactions_fem_step_ = fem.steps();
+  belt_power_ = 0.0;
+}
+
 Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   const double t = dem.time(), dt = dem.dt();
+  count_first_half_work(fem, dt);
+  elastic_energy_ = 0.0;
   for (SurfaceForce& f : part_force_) f.force = {};
   contacts_ = 0;
   deepest_ = {};
@@ -285,6 +313,11 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
             [](const History& x, const History& y) { return x.id < y.id; });
   history_.swap(next_history_);
   fem.add_external_work(0.5 * dt * st.power);
+  work_on_surface_ += 0.5 * dt * st.power;
+  // The belt's work by the trapezoidal rule, as the forces': half now, half
+  // at the next call.
+  belt_power_ = st.belt_power;
+  belt_work_ += 0.5 * dt * belt_power_;
   return Status::Ok;
 }
 

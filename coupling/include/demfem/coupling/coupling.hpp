@@ -51,6 +51,12 @@ class DeSurfaceCoupling {
   // before the next step. Never throws.
   Status add_forces(Simulation& dem, fem::Structure& fem);
 
+  // Counts the first half step of the work of the last call's forces (and
+  // of the belt's), with the velocities of the FE step they drove (dt): once
+  // per FE step, before anything places surface nodes. add_forces calls it
+  // too; the World calls it earlier, before the host surfaces are placed.
+  void count_first_half_work(const fem::Structure& fem, double dt);
+
   int64_t contacts() const { return contacts_; }  // sphere-patch contacts in the last call
   // The deepest contact of the last call, by overlap / the sphere's radius
   // (id_j: the FE part's id; ratio 0 when none), and how many were deeper
@@ -61,6 +67,14 @@ class DeSurfaceCoupling {
   int64_t searches() const { return searches_; }  // broad-phase searches so far
   size_t candidates() const { return cand_.pairs(); }
   const std::vector<SurfaceForce>& surface_forces() const { return part_force_; }
+  // For the World's energy balance: the elastic energy of the contacts'
+  // springs in the last call; the work the contact forces have done on the
+  // structure since the start (both half steps of each force, as the
+  // structure counts it in its external work); the work the belt's
+  // transport velocity has done on the spheres.
+  double elastic_energy() const { return elastic_energy_; }
+  double work_on_surface() const { return work_on_surface_; }
+  double belt_work() const { return belt_work_; }
   const CouplingDefinition& definition() const { return def_; }
   const std::string& last_error() const { return error_; }
 
@@ -97,9 +111,11 @@ class DeSurfaceCoupling {
     int32_t fem_part;
   };
   struct ContactResult {
-    Vec3 force, t_roll;  // on the sphere (t_roll: its rolling resistance)
-    Vec3 shear, roll;    // the springs after the step
-    double vn = 0.0;     // the normal velocity of this step
+    Vec3 force, t_roll;       // on the sphere (t_roll: its rolling resistance)
+    Vec3 shear, roll;         // the springs after the step
+    double vn = 0.0;          // the normal velocity of this step
+    double energy = 0.0;      // in the springs
+    double belt_power = 0.0;  // force . the belt's tangential velocity
   };
   // What one call works on (add_forces' views of both sides).
   struct Step {
@@ -108,6 +124,13 @@ class DeSurfaceCoupling {
     double t, dt;
     Vec3 belt;           // the belt's transport velocity at t
     double power = 0.0;  // of the forces put on the structure, for its energy balance
+    double belt_power = 0.0;
+  };
+  // A force and moment put on an FE node, kept to the next call for the
+  // first half step of its work (with the velocities of the step after).
+  struct Reaction {
+    uint32_t node;
+    Vec3 force, moment;
   };
   // The candidates of this step: carried over a reorder, searched again
   // when the bounds say so. Never throws (a bad_alloc is a status).
@@ -189,6 +212,9 @@ class DeSurfaceCoupling {
   std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
   Candidates remapped_, fresh_cand_;
   int64_t contacts_ = 0;
+  std::vector<Reaction> reactions_;  // of the last call
+  int64_t reactions_fem_step_ = -1;  // Structure::steps() at the last call
+  double elastic_energy_ = 0.0, work_on_surface_ = 0.0, belt_work_ = 0.0, belt_power_ = 0.0;
   Overlap deepest_;
   int64_t deep_contacts_ = 0;
   double deep_fraction_ = 0.01;
