@@ -4,6 +4,7 @@
 # capi sit on top of it.
 add_library(demfem_world
   src/world.cpp
+  src/energy.cpp
   src/host_surfaces.cpp
 )
 add_library(demfem::world ALIAS demfem_world)

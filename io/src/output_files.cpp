@@ -20,7 +20,7 @@ OutputFiles::~OutputFiles() = default;
 void OutputFiles::write(const world::World& world, const world::OutputsDue& what) {
   const fem::Structure* fe = world.fem();
   if (what.glstat) {
-    glstat_->write(world.dem(), fe);
+    glstat_->write(world);
     if (rbforc_) rbforc_->write(*fe);
     if (rcforc_) rcforc_->write(world.time(), world.couplings());
   }

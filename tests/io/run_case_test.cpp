@@ -83,6 +83,22 @@ TEST_F(RunCase, GlstatRowsAtIntervalAndEnd) {
   }
   // sphere 12 moves at 0.1 m/s at first: kinetic energy 1/2 m v^2 = 0.5 * 1.0471976e-5 * 0.01
   EXPECT_NEAR(std::stod(split(lines[1], ',')[5]), 5.235987756e-8, 1e-15);
+  // The balance closes the row: with spheres only, the total is their
+  // kinetic, rotational and elastic energy; what was given at the start is
+  // the start's energy.
+  const std::string balance =
+      "total_energy,external_work,dissipated_energy,capillary_energy,surface_elastic_energy";
+  ASSERT_EQ(lines[0].substr(lines[0].size() - balance.size()), balance) << lines[0];
+  for (size_t r = 0; r < 5; ++r) {
+    const std::vector<std::string> f = split(lines[r + 1], ',');
+    const double total = std::stod(f[columns - 5]),
+                 held = std::stod(f[5]) + std::stod(f[6]) + std::stod(f[7]);
+    EXPECT_NEAR(total, held, 1e-9 * held) << lines[r + 1];  // as printed, 10 digits
+    EXPECT_GE(std::stod(f[columns - 3]), -1e-3 * total) << "dissipated: " << lines[r + 1];
+    if (r == 0) {
+      EXPECT_EQ(std::stod(f[columns - 4]), 0.0);  // no external work yet
+    }
+  }
 }
 
 TEST_F(RunCase, SummaryJson) {

@@ -64,6 +64,10 @@ void World::place_hosts() {
                                                              : Vec3{};
       moved2 = std::max(moved2, norm2(x - fem_->positions()[i]));
       fem_->drive_node(i, x, v);
+      // The first half of the step's work: the force before the move.
+      h.moved[k] = x - h.placed[k];
+      h.placed[k] = x;
+      host_surface_work_ -= 0.5 * dot(h.f_last[k], h.moved[k]);
     }
     // The step drifted the nodes by dt v before they were placed: the
     // search bound counted that, and adds the placement's own jump.
@@ -76,8 +80,13 @@ void World::add_host_forces() {
   fem::Structure& fe = *fem_;
   for (Host& h : hosts_) {
     for (uint32_t k = 0; k < h.nodes; ++k) {
-      h.f_sum[k] += fe.external_force()[h.first + k];
+      const Vec3& f = fe.external_force()[h.first + k];
+      h.f_sum[k] += f;
       h.m_sum[k] += fe.external_moment()[h.first + k];
+      // The second half, with the force after it (once per move).
+      host_surface_work_ -= 0.5 * dot(f, h.moved[k]);
+      h.moved[k] = {};
+      h.f_last[k] = f;
     }
     ++h.f_count;
   }

@@ -83,6 +83,9 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     h.v1 = h.v0;
     h.f_sum.assign(h.nodes, Vec3{});
     h.m_sum.assign(h.nodes, Vec3{});
+    h.placed = h.x0;
+    h.moved.assign(h.nodes, Vec3{});
+    h.f_last.assign(h.nodes, Vec3{});
     hosts_.push_back(std::move(h));
   }
   // The coupling forces of t = 0, so that the first kick feels them.
@@ -99,6 +102,8 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     check_initial_surface_overlaps(c);
   }
   add_host_forces();
+  initial_energy_ = energy_balance().total();
+  peak_given_ = std::abs(initial_energy_);
 }
 
 std::string World::surface_overlap(const coupling::DeSurfaceCoupling& c) const {
@@ -189,27 +194,19 @@ Status World::step(bool energy) {
   }
   // A plain step's host forces are its own (an advance averages its sub-steps).
   reset_host_forces();
-  const Status s = step_once(energy);
-  if (s != Status::Ok || !energy) return s;
-  // The energies written out must be numbers: a value of the deck that
-  // overflows (a load curve of 1e300) shows first there.
-  const Energies e = sim_->energies();
-  if (!std::isfinite(e.kinetic + e.rotational + e.elastic)) {
-    std::ostringstream os;
-    os << "the spheres' energies are not finite at step " << steps() << ", time " << time() << " (kinetic "
-       << e.kinetic << ", rotational " << e.rotational << ", elastic " << e.elastic
-       << "): a value of the model overflows (a velocity, a load curve, a radius, a bond area)";
-    return fail(Status::NonFiniteState, os.str());
-  }
-  return Status::Ok;
+  return step_once(energy);
 }
 
 Status World::step_once(bool energy) {
+  // The energy guard looks at least every kEnergyCheckSteps steps (summing
+  // the energies changes no force: the steps stay the same bits).
+  energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;
   const Status sd = sim_->step(energy);
   if (sd != Status::Ok) return fail(sd, sim_->last_error());
   if (fem_) {
     const Status s = fem_->step();
     if (s != Status::Ok) return fail(s, fem_->last_error());
+    for (coupling::DeSurfaceCoupling& c : couplings_) c.count_first_half_work(*fem_, dt());
     place_hosts();
   }
   for (coupling::DeSurfaceCoupling& c : couplings_) {
@@ -217,7 +214,7 @@ Status World::step_once(bool energy) {
     if (s != Status::Ok) return fail(s, c.last_error());
   }
   add_host_forces();
-  return Status::Ok;
+  return energy ? check_energy() : Status::Ok;
 }
 
 Status World::advance(double h, int64_t& substeps) {
@@ -257,6 +254,10 @@ Status World::particles_changed() {
   }
   reset_host_forces();
   add_host_forces();
+  // Positions written: the balance starts over from the state they make.
+  const EnergyBalance b = energy_balance();
+  initial_energy_ = b.total() - b.external;
+  peak_given_ = std::max(peak_given_, std::abs(b.total()));
   return Status::Ok;
 }
 

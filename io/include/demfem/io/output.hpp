@@ -20,14 +20,16 @@ namespace demfem::io {
 // fe_hourglass_energy,fe_damping_energy (zero without FE parts), then
 // injected,injected_mass,removed_mass (totals since the start), then
 // bonds,broken_bonds,bond_released_energy (intact now; broken and the energy
-// they held, since the start).
+// they held, since the start), then the whole run's balance (EnergyBalance
+// in world.hpp): total_energy,external_work,dissipated_energy,
+// capillary_energy,surface_elastic_energy.
 class GlstatWriter {
  public:
   explicit GlstatWriter(const std::string& path);  // throws Error(IoError)
   ~GlstatWriter();
   GlstatWriter(const GlstatWriter&) = delete;
   GlstatWriter& operator=(const GlstatWriter&) = delete;
-  void write(const Simulation& sim, const fem::Structure* fem = nullptr);
+  void write(const world::World& world);
 
  private:
   std::FILE* file_ = nullptr;

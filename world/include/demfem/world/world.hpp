@@ -33,6 +33,35 @@ struct OutputsDue {
 // More steps than any run needs: 1e10 steps of one sphere take hours.
 inline constexpr double kMaxSteps = 1e10;
 
+// The energy of the whole run and what came in from outside since the start
+// (glstat.csv; the blow-up guard). Sums as LS-DYNA's total energy does:
+// what the run holds plus what it is known to have dissipated.
+struct EnergyBalance {
+  double kinetic = 0.0;    // spheres (translation and rotation), FE nodes and rigid bodies
+  double elastic = 0.0;    // springs of the spheres' contacts (each other, walls, surfaces) and bonds
+  double capillary = 0.0;  // the capillary bridges' potential (<= 0)
+  double internal = 0.0;   // FE element work (hourglass included)
+  double damping = 0.0;    // dissipated by *DAMPING_GLOBAL and by breaking bonds
+  double initial = 0.0;    // the total at the start (or when a host last wrote positions)
+  // Done from outside: body loads, FE loads, constraints and prescribed
+  // motions, host surfaces, belts, host-written velocities, the kinetic
+  // energy injections bring in less that of the spheres removed.
+  double external = 0.0;
+  double total() const { return kinetic + elastic + capillary + internal + damping; }
+  // What the contacts' dashpots and friction took (and the integration's
+  // error): initial + external - total, >= 0 but for that error.
+  double dissipated() const { return initial + external - total(); }
+};
+
+// The blow-up guard's energy test, at every energy step and at least every
+// kEnergyCheckSteps steps: the run stops when the energy that appeared from
+// nowhere (-dissipated) exceeds kEnergyGrowth times the most the run was
+// ever given (|initial + external| at its largest), i.e. the run holds more
+// than twice what it was given. A stable explicit run is off by the
+// integration's error, a fraction of a percent.
+inline constexpr int64_t kEnergyCheckSteps = 1000;
+inline constexpr double kEnergyGrowth = 1.0;
+
 class World {
  public:
   // Builds everything from the model (throws demfem::Error naming what is
@@ -87,6 +116,14 @@ class World {
   // Whether the next step ends on a glstat output or at the end time (it
   // then sums the contacts' elastic energy).
   bool energy_due_next() const;
+  // From the energies of the last energy step (elastic, capillary) and the
+  // current state.
+  EnergyBalance energy_balance() const;
+  // A host that changed the spheres' velocities (the C API) gives the
+  // kinetic energy it added; one that wrote positions starts the balance
+  // over (particles_changed).
+  void add_host_work(double work) { host_work_ += work; }
+
   // Whether the end time, or the end cycle (ENDCYC), is reached.
   bool finished() const {
     return time() >= end_time() - 1e-9 * dt() ||
@@ -119,6 +156,10 @@ class World {
     bool secant = false;             // no velocities given: (x1 - x0) / (t1 - t0)
     std::vector<Vec3> f_sum, m_sum;  // over the interval's steps
     int64_t f_count = 0;
+    // For the work the host does through the nodes (the energy balance):
+    // where they were last placed, how far that moved them, the force the
+    // spheres put on them before.
+    std::vector<Vec3> placed, moved, f_last;
   };
   // An output stream's next time (0 at the start).
   struct Clock {
@@ -154,6 +195,10 @@ class World {
   void add_host_forces();
   void reset_host_forces();
   Status step_once(bool energy);
+  // After an energy step: the energies finite, and none from nowhere.
+  Status check_energy();
+  // Who holds the most kinetic energy: "node 12 (part 3), 4.1 J".
+  std::string largest_kinetic_energy() const;
 
   std::string title_;
   TimeControl time_control_;
@@ -166,6 +211,13 @@ class World {
   Clock glstat_clock_, states_clock_;
   std::string error_;
   std::vector<std::string> warnings_;
+  double initial_energy_ = 0.0;  // EnergyBalance::initial
+  double host_work_ = 0.0;       // add_host_work's sum
+  // The host surfaces' work on the spheres, by the trapezoidal rule on the
+  // nodes' displacements (not their velocities: a host may give velocities
+  // that are not its motion).
+  double host_surface_work_ = 0.0;
+  double peak_given_ = 0.0;  // the largest |initial + external| at a check
   BeforeStep before_step_ = nullptr;
   void* before_step_user_ = nullptr;
 };
