@@ -177,6 +177,10 @@ demfem_status demfem_world_stats(const demfem_world* c_world, demfem_stats* stat
     s.injected_mass = dem.injected_mass();
     s.removed_mass = dem.removed_mass();
     s.bond_released_energy = dem.bonds().stats().released_energy;
+    const world::EnergyBalance b = w.energy_balance();
+    s.total_energy = b.total();
+    s.external_work = b.external;
+    s.dissipated_energy = b.dissipated();
     std::memcpy(stats, &s, static_cast<size_t>(stats->size));
   });
 }

@@ -16,8 +16,6 @@ namespace {
 
 std::string node(int64_t id) { return "node " + std::to_string(id); }
 
-constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
-
 // x - x is 0 for a finite x and NaN for an inf or a NaN: a position that
 // overflowed (x += dt v with dt v = inf) is caught with the velocities.
 inline bool finite_fast(const Vec3& x) { return (x.x - x.x) + (x.y - x.y) + (x.z - x.z) == 0.0; }
@@ -277,7 +275,9 @@ Status Simulation::step(bool energy) {
       f[i] = t[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
-      non_finite |= !(v2 <= std::numeric_limits<double>::max()) | !finite_fast(x[i]);
+      // Bitwise on purpose (no branch in the loop): ints, not bools.
+      non_finite |= static_cast<int>(!(v2 <= std::numeric_limits<double>::max())) |
+                    static_cast<int>(!finite_fast(x[i]));
       outside |= left(x[i]);
     }
   } else {
@@ -288,7 +288,9 @@ Status Simulation::step(bool energy) {
       f[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
-      non_finite |= !(v2 <= std::numeric_limits<double>::max()) | !finite_fast(x[i]);
+      // Bitwise on purpose (no branch in the loop): ints, not bools.
+      non_finite |= static_cast<int>(!(v2 <= std::numeric_limits<double>::max())) |
+                    static_cast<int>(!finite_fast(x[i]));
       outside |= left(x[i]);
     }
   }

@@ -179,6 +179,10 @@ static void free_fall(void) {
   }
   CHECK(stats.rotational_energy == 0.0);
   CHECK(stats.elastic_energy == 0.0);
+  /* Free fall: the weight's work is the kinetic energy, nothing is lost. */
+  CHECK_NEAR(stats.total_energy, stats.kinetic_energy, 1e-15);
+  CHECK_NEAR(stats.external_work, stats.kinetic_energy, 1e-9);
+  CHECK(fabs(stats.dissipated_energy) <= 1e-9 * stats.kinetic_energy);
 
   /* Views ------------------------------------------------------------------ */
   {

@@ -497,6 +497,12 @@ typedef struct demfem_stats {
   /* Sources, sinks and bonds: totals since the start (bonds: those intact now). */
   int64_t injected, bonds, broken_bonds;
   double injected_mass, removed_mass, bond_released_energy;
+  /* The whole run's energy balance (glstat.csv's columns of these names):
+   * what it holds (spheres, FE parts, contact springs, bonds), the work done
+   * on it from outside since the start, and what its dashpots and friction
+   * took (initial + external - total). The blow-up guard stops a run whose
+   * total exceeds twice what it was given. */
+  double total_energy, external_work, dissipated_energy;
 } demfem_stats;
 /* stats->size must be set by the caller (sizeof(demfem_stats)): the library
  * fills only what that size holds. */
