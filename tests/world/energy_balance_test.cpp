@@ -21,6 +21,7 @@
 #include "support/builders.hpp"
 #include "support/coupled_run.hpp"
 #include "support/fem_builders.hpp"
+#include "support/host_plate.hpp"
 #include "validation/validation_support.hpp"
 
 namespace demfem::world {
@@ -173,14 +174,7 @@ TEST(EnergyBalance, AHostSurfaceDoesTheWorkOfItsContacts) {
   WorldModel m;
   m.dem = test::one_material(kRho, kE, 0.25);
   test::add_sphere(m.spheres, m.dem, 1, kR, {0.0, 0.0, kR + 1e-4});
-  HostSurfaceSpec plate;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) plate.x0.push_back({0.05 * (i - 1), 0.05 * (j - 1), 0.0});
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      const int32_t n = 3 * j + i;
-      plate.segments.push_back({n, n + 1, n + 4, n + 3});
-    }
+  const HostSurfaceSpec plate = test::host_plate();
   m.hosts = {plate};
   World w(std::move(m));
   const double V = 0.2, dt = w.dt();
@@ -264,15 +258,21 @@ TEST(EnergyGuard, AStepAboveTheStableOneStopsTheRunNamingTheCause) {
   EXPECT_TRUE(w.dem().state_finite());
 }
 
+// Two spheres at rest overlapping by 4e-5, no gravity.
+WorldModel touching_pair() {
+  WorldModel m;
+  m.dem = test::one_material(kRho, kE, 0.25);
+  test::add_sphere(m.spheres, m.dem, 1, kR, {-kR + 2e-5, 0.0, 0.0});
+  test::add_sphere(m.spheres, m.dem, 2, kR, {kR - 2e-5, 0.0, 0.0});
+  return m;
+}
+
 // Two touching spheres at rest, no gravity, run at 40 times the automatic
 // step (about 11 / omega): the first (half) kick flings them apart with
 // about 4 times the spring's energy. No overlap gets deep and nothing
 // overflows: the energy test is what stops it, at its first look.
 TEST(EnergyGuard, SpheresFlungApartByATooLongStepStopTheRun) {
-  WorldModel m;
-  m.dem = test::one_material(kRho, kE, 0.25);
-  test::add_sphere(m.spheres, m.dem, 1, kR, {-kR + 2e-5, 0.0, 0.0});
-  test::add_sphere(m.spheres, m.dem, 2, kR, {kR - 2e-5, 0.0, 0.0});
+  WorldModel m = touching_pair();
   const double dt = World(m).dt();
   m.time.dtinit = 40.0 * dt;
   World w(std::move(m));
@@ -290,11 +290,7 @@ TEST(EnergyGuard, SpheresFlungApartByATooLongStepStopTheRun) {
 // The same spheres at the automatic step run to the end: no false alarm
 // while the spring pushes them apart.
 TEST(EnergyGuard, TheSameSpheresAtTheStableStepRunOn) {
-  WorldModel m;
-  m.dem = test::one_material(kRho, kE, 0.25);
-  test::add_sphere(m.spheres, m.dem, 1, kR, {-kR + 2e-5, 0.0, 0.0});
-  test::add_sphere(m.spheres, m.dem, 2, kR, {kR - 2e-5, 0.0, 0.0});
-  World w(std::move(m));
+  World w(touching_pair());
   for (int k = 0; k < 3000; ++k) ASSERT_EQ(w.step(true), Status::Ok) << w.last_error();
   const EnergyBalance b = w.energy_balance();
   EXPECT_NEAR(b.kinetic / b.initial, 1.0, 1e-2);  // the spring's energy, now the spheres'

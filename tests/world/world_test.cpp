@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "support/builders.hpp"
+#include "support/host_plate.hpp"
 
 namespace demfem::world {
 namespace {
@@ -16,18 +17,11 @@ constexpr double kR = 0.01, kRho = 2500.0, kG = 9.81;
 // One sphere above a 2 x 2 quad plate at z = 0 that a host owns.
 struct PlateWorld {
   WorldModel deck;
-  HostSurfaceSpec plate;
+  HostSurfaceSpec plate = test::host_plate();
   PlateWorld(double z_sphere, double damp) {
     deck.dem = test::one_material(kRho, 1e7, 0.25);
     deck.loading.body_loads.push_back({2, -1, kG});
     test::add_sphere(deck.spheres, deck.dem, 1, kR, {0.0, 0.0, z_sphere});
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) plate.x0.push_back({0.05 * (i - 1), 0.05 * (j - 1), 0.0});
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i) {
-        const int32_t n = 3 * j + i;
-        plate.segments.push_back({n, n + 1, n + 4, n + 3});
-      }
     plate.coupling.damp = damp;
   }
   std::unique_ptr<World> build() {
