@@ -149,7 +149,6 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
           fi += F;
           f[j] -= F;
           ++st.bridges;
-          if (want_energy) st.capillary_energy += m.cohesion_energy(ri, rj, dist - rsum);
         }
         continue;
       }
@@ -213,7 +212,6 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       fi += c.force;
       f[j] -= c.force;
       st.elastic_energy += c.energy_n;
-      if (want_energy && on.capillary) st.capillary_energy += m.cohesion_energy(ri, rj, -in.overlap);
     }
     f[i] += fi;
     t[i] += ti;
@@ -307,6 +305,23 @@ ForceStats wall_forces(const ContactParameters& cp, const std::vector<PlanarWall
                        WallContacts& wc, double dt, bool energy) {
   return cp.law == NormalLaw::Hertz ? wall_kernel<NormalLaw::Hertz>(cp, walls, p, wc, dt, energy)
                                     : wall_kernel<NormalLaw::Linear>(cp, walls, p, wc, dt, energy);
+}
+
+double capillary_energy(const ContactParameters& cp, const Particles& p, const NeighbourList& nl) {
+  if (!cp.options.capillary) return 0.0;
+  const size_t np = static_cast<size_t>(cp.parts);
+  double sum = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
+      const uint32_t j = nl.partner[k];
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double dist = norm(p.x[i] - (p.x[j] + nl.shift[nl.image[k]]));
+      const double reach = ri + rj + nl.extra_range;
+      if (dist >= reach) continue;
+      const ContactModel& m = cp.pair[static_cast<size_t>(p.part[i]) * np + static_cast<size_t>(p.part[j])];
+      sum += m.cohesion_energy(ri, rj, dist - ri - rj);
+    }
+  return sum;
 }
 
 }  // namespace demfem

@@ -220,6 +220,8 @@ void Simulation::rebuild(bool force_sort) {
   nl_.build(p_, d, old_of_new);
   wc_.build(p_, model_.walls, nl_.skin, old_of_new, old_n);
   moved_bound_ = 0.0;
+  // Anew at every build (spheres came or left): no drift of the sums.
+  count_momentum();
 }
 
 void Simulation::compute_forces(bool energy) {
@@ -231,7 +233,10 @@ void Simulation::compute_forces(bool energy) {
     bonds_.add_forces(p_, dt_, energy);
     if (energy) last_.elastic_energy += bonds_.stats().elastic_energy;
   }
-  if (energy) last_.elastic_energy += last_wall_.elastic_energy;
+  if (energy) {
+    last_.elastic_energy += last_wall_.elastic_energy;
+    capillary_energy_ = capillary_energy(cp_, p_, nl_);
+  }
 }
 
 Status Simulation::fail(Status s, std::string msg) {
@@ -258,7 +263,7 @@ Status Simulation::step(bool energy) {
   const double* __restrict ii = p_.inv_inertia.data();
   const Vec3 lo = keep_lo_, hi = keep_hi_;
   double vmax2 = 0.0;
-  Vec3 momentum;            // of the drift's velocities: the body load's work
+  Vec3 force_sum;           // changes the momentum (the body load's work) without a division per sphere
   bool non_finite = false;  // std::max drops a NaN: this flag keeps it
   bool outside = false;
   // One pass: kick, drift, clear the force for the next evaluation, and
@@ -271,7 +276,7 @@ Status Simulation::step(bool energy) {
       v[i] += kick * (im[i] * f[i] + g);
       w[i] += (kick * ii[i]) * t[i];
       x[i] += dt_ * v[i];
-      momentum += (1.0 / im[i]) * v[i];
+      force_sum += f[i];
       f[i] = t[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
@@ -284,7 +289,7 @@ Status Simulation::step(bool energy) {
     for (size_t i = 0; i < n; ++i) {
       v[i] += kick * (im[i] * f[i] + g);
       x[i] += dt_ * v[i];
-      momentum += (1.0 / im[i]) * v[i];
+      force_sum += f[i];
       f[i] = {};
       const double v2 = norm2(v[i]);
       vmax2 = std::max(vmax2, v2);
@@ -295,7 +300,10 @@ Status Simulation::step(bool energy) {
     }
   }
   started_ = true;
-  work_.body += dt_ * dot(g, momentum);
+  // The drift moved the centre of mass by dt P / M: the body load's work
+  // is dt g . P, P the momentum of the drift's velocities.
+  momentum_ += kick * (force_sum + mass_total_ * g);
+  work_.body += dt_ * dot(g, momentum_);
   if (non_finite) {
     for (size_t i = 0; i < n; ++i)
       if (!finite(x[i]) || !(norm2(v[i]) <= std::numeric_limits<double>::max())) {
@@ -394,7 +402,18 @@ double Simulation::injected_mass() const {
 }
 
 void Simulation::set_velocity(size_t i, const Vec3& v) {
+  const Vec3 old = p_.v[i];
   p_.v[i] = started_ ? v - (0.5 * dt_) * (p_.inv_mass[i] * p_.f[i] + gravity_) : v;
+  momentum_ += p_.mass(i) * (p_.v[i] - old);
+}
+
+void Simulation::count_momentum() {
+  momentum_ = {};
+  mass_total_ = 0.0;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    momentum_ += p_.mass(i) * p_.v[i];
+    mass_total_ += p_.mass(i);
+  }
 }
 
 void Simulation::set_angular_velocity(size_t i, const Vec3& w) {
@@ -462,7 +481,7 @@ Energies Simulation::energies() const {
     e.rotational += 0.5 * p_.inertia(i) * norm2(synchronous_w(i));
   }
   e.elastic = last_.elastic_energy;
-  e.capillary = last_.capillary_energy;
+  e.capillary = capillary_energy_;
   return e;
 }
 

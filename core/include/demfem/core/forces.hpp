@@ -42,10 +42,9 @@ struct ContactParameters {
 };
 
 struct ForceStats {
-  int64_t contacts = 0;           // touching pairs
-  int64_t bridges = 0;            // capillary bridges between separated spheres
-  double elastic_energy = 0.0;    // stored in the springs (only when asked)
-  double capillary_energy = 0.0;  // the bridges' potential, <= 0 (only when asked)
+  int64_t contacts = 0;         // touching pairs
+  int64_t bridges = 0;          // capillary bridges between separated spheres
+  double elastic_energy = 0.0;  // stored in the springs (only when asked)
   // max over the contacts of depth - kDeepOverlap * (the smaller radius):
   // positive when one is deeper than the blow-up guard allows (-inf: none).
   double deep = -std::numeric_limits<double>::infinity();
@@ -54,5 +53,8 @@ struct ForceStats {
 ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy);
 ForceStats wall_forces(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,
                        WallContacts& wc, double dt, bool energy);
+// The capillary bridges' potential (<= 0) at the current positions, for the
+// energy steps: a pass of its own, so the force kernel carries nothing of it.
+double capillary_energy(const ContactParameters& cp, const Particles& p, const NeighbourList& nl);
 
 }  // namespace demfem

@@ -168,6 +168,13 @@ class Simulation {
   Bonds bonds_;
   int64_t next_id_ = 1;  // of the next injected sphere
   ForceStats last_, last_wall_;
+  double capillary_energy_ = 0.0;  // of the last energy step
+  // Sum of m v over the spheres (v as stored: after the kick, the drift's
+  // velocity) and of m, kept by the kick from the sum of the forces and
+  // counted anew at every list build.
+  Vec3 momentum_;
+  double mass_total_ = 0.0;
+  void count_momentum();
   // Verlet-skin check without storing positions: the sum over steps of
   // dt * max|v| bounds how far any sphere moved since the last build.
   double moved_bound_ = 0.0;
