@@ -13,9 +13,12 @@
 //   - a time step above the stable one stops the run naming the cause.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "demfem/world/world.hpp"
 #include "support/builders.hpp"
