@@ -147,20 +147,6 @@ demfem_status demfem_particles_set(demfem_world* c_world, int32_t field, int64_t
     for (int64_t k = 0; k < count; ++k)
       for (int c = 0; c < 3; ++c)
         need_finite(in[k * stride + c], "in[" + std::to_string(k * stride + c) + "]");
-    // What the host adds to the kinetic energy counts as its work in the
-    // World's energy balance (positions start the balance over instead).
-    auto kinetic = [&] {
-      std::vector<Vec3> v(static_cast<size_t>(count)), om(static_cast<size_t>(count));
-      dem.synchronous_velocities(static_cast<size_t>(first), static_cast<size_t>(count), v.data(), om.data());
-      double e = 0.0;
-      for (int64_t k = 0; k < count; ++k) {
-        const size_t i = static_cast<size_t>(first + k);
-        e += 0.5 * (dem.particles().mass(i) * norm2(v[static_cast<size_t>(k)]) +
-                    dem.particles().inertia(i) * norm2(om[static_cast<size_t>(k)]));
-      }
-      return e;
-    };
-    const double before = field == DEMFEM_FIELD_POSITION ? 0.0 : kinetic();
     for (int64_t k = 0; k < count; ++k) {
       const size_t i = static_cast<size_t>(first + k);
       const Vec3 v{in[k * stride], in[k * stride + 1], in[k * stride + 2]};
@@ -175,8 +161,6 @@ demfem_status demfem_particles_set(demfem_world* c_world, int32_t field, int64_t
     if (field == DEMFEM_FIELD_POSITION) {
       const Status s = w.particles_changed();
       if (s != Status::Ok) fail(to_c(s), w.last_error());
-    } else {
-      w.add_host_work(kinetic() - before);
     }
   });
 }

@@ -403,6 +403,7 @@ double Simulation::injected_mass() const {
 
 void Simulation::set_velocity(size_t i, const Vec3& v) {
   const Vec3 old = p_.v[i];
+  work_.host += 0.5 * p_.mass(i) * (norm2(v) - norm2(synchronous_v(i)));
   p_.v[i] = started_ ? v - (0.5 * dt_) * (p_.inv_mass[i] * p_.f[i] + gravity_) : v;
   momentum_ += p_.mass(i) * (p_.v[i] - old);
 }
@@ -417,6 +418,7 @@ void Simulation::count_momentum() {
 }
 
 void Simulation::set_angular_velocity(size_t i, const Vec3& w) {
+  work_.host += 0.5 * p_.inertia(i) * (norm2(w) - norm2(synchronous_w(i)));
   p_.w[i] = started_ && rotations_ ? w - (0.5 * dt_ * p_.inv_inertia[i]) * p_.t[i] : w;
 }
 

@@ -237,6 +237,26 @@ TEST(EnergyBalance, ABeltDoesTheWorkOfTheFrictionAtItsSpeed) {
   EXPECT_NEAR(b.dissipated() / sliding, 1.0, 0.03);
 }
 
+// A host that writes velocities between steps does the work of the kinetic
+// energy they add: set a free sphere moving and spinning, then stop it.
+TEST(EnergyBalance, VelocitiesAHostWritesCountAsItsWork) {
+  WorldModel m;
+  m.dem = test::one_material(kRho, kE, 0.25);
+  m.dem.de.fric = 0.3;  // the spheres turn
+  test::add_sphere(m.spheres, m.dem, 1, kR, {0.0, 0.0, 0.0});
+  World w(std::move(m));
+  ASSERT_EQ(w.step(true), Status::Ok);
+  w.dem().set_velocity(0, {1.0, 0.0, 0.0});
+  w.dem().set_angular_velocity(0, {0.0, 0.0, 10.0});
+  const double ke = 0.5 * mass() * 1.0 + 0.5 * 0.4 * mass() * kR * kR * 100.0;
+  for (int k = 0; k < 10; ++k) ASSERT_EQ(w.step(true), Status::Ok);
+  EXPECT_NEAR(w.energy_balance().external, ke, 1e-12 * ke);
+  EXPECT_NEAR(w.energy_balance().dissipated(), 0.0, 1e-12 * ke);
+  w.dem().set_velocity(0, {});
+  w.dem().set_angular_velocity(0, {});
+  EXPECT_NEAR(w.energy_balance().external, 0.0, 1e-12 * ke);
+}
+
 // A free shell plate with a small velocity, run at three times its stable
 // step: the energy grows from nowhere until the guard stops it, before any
 // number overflows.

@@ -17,7 +17,7 @@ EnergyBalance World::energy_balance() const {
   b.capillary = de.capillary;
   b.damping = sim_->bonds().stats().released_energy;
   b.initial = initial_energy_;
-  b.external = dw.body + dw.injected - dw.removed + host_work_;
+  b.external = dw.body + dw.injected - dw.removed + dw.host;
   if (fem_) {
     const fem::FemEnergies fe = fem_->energies();
     b.kinetic += fe.kinetic;
@@ -38,42 +38,44 @@ EnergyBalance World::energy_balance() const {
 }
 
 std::string World::largest_kinetic_energy() const {
-  std::ostringstream os;
-  os.precision(4);
+  // The holder: 0 a sphere, 1 an FE node, 2 a rigid FE part; its index.
+  int kind = -1;
+  size_t which = 0;
+  double best = -1.0;
+  auto consider = [&](double e, int k, size_t i) {
+    if (!(e <= best)) {  // a NaN wins: it names the culprit
+      best = e;
+      kind = k;
+      which = i;
+    }
+  };
   const Particles& p = sim_->particles();
   std::vector<Vec3> v, w;
   sim_->synchronous_velocities(v, w);
-  double best = -1.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const double e = 0.5 * (p.mass(i) * norm2(v[i]) + p.inertia(i) * norm2(w[i]));
-    if (!(e <= best)) {
-      best = e;
-      os.str("");
-      os << "node " << p.id[i] << " (part " << sim_->model().parts[static_cast<size_t>(p.part[i])].id
-         << ") holds " << e << " J, at " << norm(v[i]) << " m/s";
-    }
-  }
+  for (size_t i = 0; i < p.size(); ++i)
+    consider(0.5 * (p.mass(i) * norm2(v[i]) + p.inertia(i) * norm2(w[i])), 0, i);
   if (fem_) {
-    const fem::Model& fm = fem_->model();
-    for (size_t i = 0; i < fem_->nodes(); ++i) {
-      const double e = 0.5 * fem_->nodal_mass()[i] * norm2(fem_->synchronous_velocity(i));
-      if (!(e <= best) && fem_->free_inverse_mass(i) > 0.0) {
-        best = e;
-        os.str("");
-        os << "FE node " << fm.node_id[i] << " holds " << e << " J, at "
-           << norm(fem_->synchronous_velocity(i)) << " m/s";
-      }
-    }
-    for (size_t k = 0; k < fm.parts.size(); ++k)
+    for (size_t i = 0; i < fem_->nodes(); ++i)
+      if (fem_->free_inverse_mass(i) > 0.0)
+        consider(0.5 * fem_->nodal_mass()[i] * norm2(fem_->synchronous_velocity(i)), 1, i);
+    for (size_t k = 0; k < fem_->model().parts.size(); ++k)
       if (const fem::RigidBody* body = fem_->rigid_body_of_part(static_cast<int32_t>(k)))
-        if (const double e = body->kinetic_energy(); !(e <= best)) {
-          best = e;
-          os.str("");
-          os << "rigid FE part " << fm.parts[k].id << " holds " << e << " J, at " << norm(body->velocity())
-             << " m/s";
-        }
+        consider(body->kinetic_energy(), 2, k);
   }
-  return best < 0.0 ? std::string("nothing moves") : os.str();
+  std::ostringstream os;
+  os.precision(4);
+  if (kind == 0)
+    os << "node " << p.id[which] << " (part " << sim_->model().parts[static_cast<size_t>(p.part[which])].id
+       << ") holds " << best << " J, at " << norm(v[which]) << " m/s";
+  else if (kind == 1)
+    os << "FE node " << fem_->model().node_id[which] << " holds " << best << " J, at "
+       << norm(fem_->synchronous_velocity(which)) << " m/s";
+  else if (kind == 2)
+    os << "rigid FE part " << fem_->model().parts[which].id << " holds " << best << " J, at "
+       << norm(fem_->rigid_body_of_part(static_cast<int32_t>(which))->velocity()) << " m/s";
+  else
+    os << "nothing moves";
+  return os.str();
 }
 
 Status World::check_energy() {

@@ -35,11 +35,13 @@ struct Energies {
 // for the World's energy balance: the body loads' (each step m g . dx, with
 // the drift's own displacement), the kinetic energy the injections brought
 // in, and the kinetic energy the removed spheres took out (with the velocity
-// they left with, a half step old).
+// they left with, a half step old), and the kinetic energy a host's
+// set_velocity / set_angular_velocity added.
 struct DeWork {
   double body = 0.0;
   double injected = 0.0;
   double removed = 0.0;
+  double host = 0.0;
 };
 
 class Simulation {

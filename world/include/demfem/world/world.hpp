@@ -119,10 +119,9 @@ class World {
   // From the energies of the last energy step (elastic, capillary) and the
   // current state.
   EnergyBalance energy_balance() const;
-  // A host that changed the spheres' velocities (the C API) gives the
-  // kinetic energy it added; one that wrote positions starts the balance
-  // over (particles_changed).
-  void add_host_work(double work) { host_work_ += work; }
+  // The kinetic energy a host's velocities add counts as its work
+  // (Simulation::work); positions a host writes start the balance over
+  // (particles_changed).
 
   // Whether the end time, or the end cycle (ENDCYC), is reached.
   bool finished() const {
@@ -212,7 +211,6 @@ class World {
   std::string error_;
   std::vector<std::string> warnings_;
   double initial_energy_ = 0.0;  // EnergyBalance::initial
-  double host_work_ = 0.0;       // add_host_work's sum
   // The host surfaces' work on the spheres, by the trapezoidal rule on the
   // nodes' displacements (not their velocities: a host may give velocities
   // that are not its motion).
