@@ -15,6 +15,7 @@ add_library(demfem_capi SHARED
   src/source_calls.cpp
   src/fe_calls.cpp
   src/surface_calls.cpp
+  src/measure_calls.cpp
   src/run.cpp
   src/data.cpp
 )

@@ -12,6 +12,7 @@ add_library(demfem_core
   src/injector.cpp
   src/bonds.cpp
   src/spatial_sort.cpp
+  src/measure.cpp
 )
 add_library(demfem::core ALIAS demfem_core)
 target_include_directories(demfem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

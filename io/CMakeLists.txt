@@ -12,6 +12,7 @@ add_library(demfem_io
   src/glstat.cpp
   src/rbforc.cpp
   src/rcforc.cpp
+  src/measure_csv.cpp
   src/states_h5.cpp
   src/summary.cpp
   src/run_case.cpp

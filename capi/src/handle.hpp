@@ -61,6 +61,7 @@ enum class Kind : uint64_t {
   HostSurface = 7,
   Injection = 8,
   Bond = 9,
+  MeasureRegion = 10,
 };
 inline constexpr uint64_t kIdIndexBits = 24;
 

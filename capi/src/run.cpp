@@ -68,6 +68,8 @@ demfem_status demfem_world_initialize(demfem_world* c_world) {
     need_building(world);
     // A copy: on failure the world stays in the building phase with its model.
     world::WorldModel model = world->model;
+    // A host measures when it likes: the contact forces of every step are kept.
+    model.measure_any_step = !model.measure_regions.empty();
     // The couplings added by calls: their spheres are the parts they name,
     // those injected later included.
     for (const CouplingSpec& c : world->couplings) {
@@ -242,7 +244,7 @@ demfem_status demfem_output_open(demfem_world* c_world, const char* out_dir) {
     // Closing writes the XDMF index: if that fails, the files are let go all the same.
     if (std::unique_ptr<io::OutputFiles> old = std::move(world->output)) old->close();
     world->output = std::make_unique<io::OutputFiles>(w, out_dir);
-    world->output->write(w, {true, true});
+    world->output->write(w, w.all_outputs());
   });
 }
 
@@ -251,7 +253,7 @@ demfem_status demfem_output_write(demfem_world* c_world) {
   return guard(world, "demfem_output_write", [&] {
     world::World& w = need_running_unlocked(world);
     if (!world->output) fail(DEMFEM_STATUS_WRONG_PHASE, "no output is open: call demfem_output_open first");
-    world->output->write(w, {true, true});
+    world->output->write(w, w.all_outputs());
   });
 }
 

@@ -71,9 +71,9 @@ namespace {
 // followed by the law over those was measured slower, in loose and in dense
 // packings alike.) `Single`: one part, so one model and one bulk modulus,
 // held in registers.
-template <NormalLaw L, bool Single>
+template <NormalLaw L, bool Single, bool Record>
 ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt,
-                       bool want_energy) {
+                       bool want_energy, Vec3* __restrict record) {
   ForceStats st;
   const size_t n = p.size();
   const Vec3* __restrict x = p.x.data();
@@ -136,6 +136,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       };
       if (r2 >= reach * reach) {
         forget();
+        if constexpr (Record) record[k] = {};
         continue;
       }
       const ContactModel& m = model();
@@ -144,11 +145,13 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
         forget();
         const double dist = std::sqrt(r2);
         const double fc = m.cohesion_apart(ri, rj, dist - rsum);
+        if constexpr (Record) record[k] = {};
         if (fc != 0.0) {
           const Vec3 F = (fc / dist) * d;
           fi += F;
           f[j] -= F;
           ++st.bridges;
+          if constexpr (Record) record[k] = F;
         }
         continue;
       }
@@ -211,6 +214,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
       }
       fi += c.force;
       f[j] -= c.force;
+      if constexpr (Record) record[k] = c.force;
       st.elastic_energy += c.energy_n;
     }
     f[i] += fi;
@@ -221,7 +225,7 @@ ForceStats pair_kernel(const ContactParameters& cp, Particles& p, NeighbourList&
 
 template <NormalLaw L>
 ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,
-                       WallContacts& wc, double dt, bool want_energy) {
+                       WallContacts& wc, double dt, bool want_energy, Vec3* record) {
   ForceStats st;
   const size_t nw = walls.size();
   for (size_t c = 0; c < wc.size(); ++c) {
@@ -235,6 +239,7 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     const int32_t a = p.part[i];
     auto model = [&]() -> const ContactModel& { return cp.wall[static_cast<size_t>(a) * nw + wc.wall[c]]; };
     if (overlap <= 0.0) {
+      if (record) record[c] = {};
       if (wc.touching[c]) {
         wc.touching[c] = 0;
         wc.shear[c] = {};
@@ -285,6 +290,7 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
     if (on.rolling) p.t[i] += f.m_roll;
     if (on.twisting) p.t[i] += f.m_twist * nrm;
     p.f[i] += f.force;
+    if (record) record[c] = f.force;
     st.elastic_energy += f.energy_n;
   }
   return st;
@@ -292,19 +298,33 @@ ForceStats wall_kernel(const ContactParameters& cp, const std::vector<PlanarWall
 
 }  // namespace
 
-ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy) {
+namespace {
+
+template <NormalLaw L, bool Single>
+ForceStats pair_kernel_of(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt,
+                          bool energy, Vec3* record) {
+  // Recording is a template parameter: the steps that do not record run
+  // the kernel without a store or a test for it.
+  return record ? pair_kernel<L, Single, true>(cp, p, nl, dt, energy, record)
+                : pair_kernel<L, Single, false>(cp, p, nl, dt, energy, nullptr);
+}
+
+}  // namespace
+
+ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
+                       Vec3* record) {
   const bool single = cp.parts == 1;
   if (cp.law == NormalLaw::Hertz)
-    return single ? pair_kernel<NormalLaw::Hertz, true>(cp, p, nl, dt, energy)
-                  : pair_kernel<NormalLaw::Hertz, false>(cp, p, nl, dt, energy);
-  return single ? pair_kernel<NormalLaw::Linear, true>(cp, p, nl, dt, energy)
-                : pair_kernel<NormalLaw::Linear, false>(cp, p, nl, dt, energy);
+    return single ? pair_kernel_of<NormalLaw::Hertz, true>(cp, p, nl, dt, energy, record)
+                  : pair_kernel_of<NormalLaw::Hertz, false>(cp, p, nl, dt, energy, record);
+  return single ? pair_kernel_of<NormalLaw::Linear, true>(cp, p, nl, dt, energy, record)
+                : pair_kernel_of<NormalLaw::Linear, false>(cp, p, nl, dt, energy, record);
 }
 
 ForceStats wall_forces(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,
-                       WallContacts& wc, double dt, bool energy) {
-  return cp.law == NormalLaw::Hertz ? wall_kernel<NormalLaw::Hertz>(cp, walls, p, wc, dt, energy)
-                                    : wall_kernel<NormalLaw::Linear>(cp, walls, p, wc, dt, energy);
+                       WallContacts& wc, double dt, bool energy, Vec3* record) {
+  return cp.law == NormalLaw::Hertz ? wall_kernel<NormalLaw::Hertz>(cp, walls, p, wc, dt, energy, record)
+                                    : wall_kernel<NormalLaw::Linear>(cp, walls, p, wc, dt, energy, record);
 }
 
 double capillary_energy(const ContactParameters& cp, const Particles& p, const NeighbourList& nl) {

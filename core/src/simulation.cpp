@@ -86,7 +86,7 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
                   "could not determine a positive time step; set DTINIT in *CONTROL_TIMESTEP");
   }
   for (size_t i = 0; i < p_.size(); ++i) p_.f[i] = p_.t[i] = {};
-  compute_forces(true);
+  compute_forces(true, true);
   for (const Material& m : model_.materials)
     if (std::optional<std::string> w = rule::implausible_material(m.id, m.youngs, m.density))
       warnings_.push_back(*w);
@@ -224,11 +224,21 @@ void Simulation::rebuild(bool force_sort) {
   count_momentum();
 }
 
-void Simulation::compute_forces(bool energy) {
+void Simulation::compute_forces(bool energy, bool record) {
   // f and t were zeroed by the kick-drift pass (or the constructor).
   gravity_ = loading_.body_acceleration(time_);
-  last_ = pair_forces(cp_, p_, nl_, dt_, energy);
-  last_wall_ = model_.walls.empty() ? ForceStats{} : wall_forces(cp_, model_.walls, p_, wc_, dt_, energy);
+  Vec3* pair_record = nullptr;
+  Vec3* wall_record = nullptr;
+  if (record) {  // no allocation once the arrays have grown to the lists
+    record_.pair.resize(nl_.pairs());
+    record_.wall.resize(wc_.size());
+    record_.step = steps_;
+    pair_record = record_.pair.data();
+    wall_record = record_.wall.data();
+  }
+  last_ = pair_forces(cp_, p_, nl_, dt_, energy, pair_record);
+  last_wall_ =
+      model_.walls.empty() ? ForceStats{} : wall_forces(cp_, model_.walls, p_, wc_, dt_, energy, wall_record);
   if (!bonds_.empty()) {
     bonds_.add_forces(p_, dt_, energy);
     if (energy) last_.elastic_energy += bonds_.stats().elastic_energy;
@@ -245,7 +255,7 @@ Status Simulation::fail(Status s, std::string msg) {
   return s;
 }
 
-Status Simulation::step(bool energy) {
+Status Simulation::step(bool energy, bool record) {
   locked_ = true;
   layout_before_step_ = layout_changes_;
   layout_old_size_ = p_.size();
@@ -334,7 +344,7 @@ Status Simulation::step(bool energy) {
   }
   time_ += dt_;
   ++steps_;
-  compute_forces(energy);
+  compute_forces(energy, record || record_always_);
   if (last_.deep > 0.0 || last_wall_.deep > 0.0) return fail(Status::NonFiniteState, deep_overlap_message());
   locked_ = false;
   return Status::Ok;
@@ -438,7 +448,7 @@ Status Simulation::refresh() {
   } catch (const std::exception& e) {
     return fail(Status::OutOfMemory, std::string("neighbour list rebuild failed: ") + e.what());
   }
-  compute_forces(true);  // the elastic energy too: the World's balance starts over here
+  compute_forces(true, true);  // the elastic energy too: the World's balance starts over here
   if (last_.deep > 0.0 || last_wall_.deep > 0.0)
     return fail(Status::InvalidArgument,
                 "the positions written put spheres inside each other or a wall: " +

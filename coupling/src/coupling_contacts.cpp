@@ -204,6 +204,7 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       }
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
+      point_contacts_.push_back({i, force, -lever * n});
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
       next_history_.push_back({id, n, res.shear, res.roll, res.vn});
       note_overlap(id, seg_part_[s], overlap, r);
@@ -249,6 +250,7 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       reactions_.push_back({static_cast<uint32_t>(sr.node), -res.force, moment});
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
+      point_contacts_.push_back({i, res.force, c.point - p.x[i]});
       on_part.force -= res.force;
       next_history_.push_back({id, c.normal, res.shear, res.roll, res.vn});
       note_overlap(id, sr.part, c.depth, r);
@@ -289,6 +291,7 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
   count_first_half_work(fem, dt);
   elastic_energy_ = 0.0;
   for (SurfaceForce& f : part_force_) f.force = {};
+  point_contacts_.clear();
   contacts_ = 0;
   deepest_ = {};
   deep_contacts_ = 0;

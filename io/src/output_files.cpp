@@ -13,6 +13,8 @@ OutputFiles::OutputFiles(const world::World& world, const std::string& dir) {
   const fem::Structure* fe = world.fem();
   if (fe && !fe->rigid_bodies().empty()) rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv");
   if (!world.couplings().empty()) rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
+  for (const MeasureRegion& r : world.measure_regions())
+    measures_.push_back(std::make_unique<MeasureWriter>(dir + "/measure_" + std::to_string(r.id) + ".csv"));
 }
 
 OutputFiles::~OutputFiles() = default;
@@ -25,6 +27,10 @@ void OutputFiles::write(const world::World& world, const world::OutputsDue& what
     if (rcforc_) rcforc_->write(world.time(), world.couplings());
   }
   if (what.states) states_->write(world.dem(), fe);
+  for (size_t k = 0; k < measures_.size() && k < what.regions.size(); ++k) {
+    Measurement m;
+    if (what.regions[k] && world.measure(k, m) == Status::Ok) measures_[k]->write(m);
+  }
 }
 
 void OutputFiles::close() {

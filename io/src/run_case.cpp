@@ -117,7 +117,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     world->outputs_written(what);
     output_seconds += seconds_since(t0);
   };
-  const world::OutputsDue everything{true, true};
+  const world::OutputsDue everything = world->all_outputs();
   try {
     files = std::make_unique<OutputFiles>(*world, opt.out_dir);
     write_outputs(everything);  // the start, whatever the schedule
@@ -159,7 +159,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     // still finite (the guard stopped it: what it shows is the cause), else
     // the last finite one is the one written at its interval.
     if (sum.status == "ok")
-      write_outputs({!last.glstat, !last.states});
+      write_outputs(everything.except(last));
     else if (sim->state_finite())
       write_outputs(everything);
     files->close();

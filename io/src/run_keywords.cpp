@@ -13,6 +13,8 @@ const Layout kCurve = {{"LCID", 10}, {"SIDR", 10}, {"SFA", 10},   {"SFO", 10},
                        {"OFFA", 10}, {"OFFO", 10}, {"DATTYP", 10}};
 const Layout kCurvePoint = {{"A", 20}, {"O", 20}};
 const Layout kDatabase = {{"DT", 10}, {"BINARY", 10}, {"LCUR", 10}, {"IOOPT", 10}};
+const Layout kRegion1 = {{"ID", 10}, {"TYPE", 10}, {"DT", 10}};
+const Layout kRegion2 = {{"X1", 10}, {"Y1", 10}, {"Z1", 10}, {"X2", 10}, {"Y2", 10}, {"Z2", 10}, {"R", 10}};
 
 }  // namespace
 
@@ -33,6 +35,7 @@ bool RunKeywords::read(const KeywordBlock& b) {
       {"LOAD_BODY_X", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 0); }},
       {"LOAD_BODY_Y", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 1); }},
       {"LOAD_BODY_Z", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 2); }},
+      {"DEMFEM_MEASURE_REGION", [](R& k, const KeywordBlock& kb) { k.measure_region(kb); }},
   };
   return dispatch(*this, table, b);
 }
@@ -68,6 +71,28 @@ void RunKeywords::database(const KeywordBlock& b, double& dt) {
   const CardFields f = fields(b, 0, kDatabase);
   dt = f.real(0, 0.0);
   if (dt < 0.0) fail(at(b, b.cards[0].line), "field DT must not be negative");
+}
+
+// *DEMFEM_MEASURE_REGION (demfem extension): card 1 ID, TYPE (1 box, 2
+// cylinder), DT; card 2 X1, Y1, Z1, X2, Y2, Z2, R. Its rules are
+// MeasureRegion::check's.
+void RunKeywords::measure_region(const KeywordBlock& b) {
+  need_cards(b, 2);
+  at_most_cards(b, 2);
+  const CardFields f1 = fields(b, 0, kRegion1), f2 = fields(b, 1, kRegion2);
+  MeasureRegion r;
+  r.id = f1.integer(0, 0);
+  const int64_t type = f1.integer(1, 1);
+  r.shape = static_cast<MeasureRegion::Shape>(type == 1 || type == 2 ? type : 0);
+  r.dt = f1.real(2, 0.0);
+  r.a = {f2.real(0), f2.real(1), f2.real(2)};
+  r.b = {f2.real(3), f2.real(4), f2.real(5)};
+  r.radius = f2.real(6, 0.0);
+  if (FieldCheck e = r.check()) {  // said on the card of its field
+    const bool first = e->field == "ID" || e->field == "TYPE" || e->field == "DT";
+    check(at(b, b.cards[first ? 0 : 1].line), e, "region " + str(r.id) + ": ");
+  }
+  model_.measure_regions.push_back(r);
 }
 
 void RunKeywords::curve(const KeywordBlock& b, bool titled) {

@@ -1,8 +1,9 @@
 #pragma once
 // The keywords of the run as a whole: *TITLE, *CONTROL_TERMINATION,
 // *CONTROL_TIMESTEP, *DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT,
-// *DEFINE_CURVE, *LOAD_BODY_X/Y/Z, read into the WorldModel's title, time
-// control, output schedule and loading. The fields are in docs/keywords.md.
+// *DEFINE_CURVE, *LOAD_BODY_X/Y/Z, *DEMFEM_MEASURE_REGION, read into the
+// WorldModel's title, time control, output schedule, loading and
+// measurement regions. The fields are in docs/keywords.md.
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,7 @@ class RunKeywords : public KeywordFamily {
   void database(const KeywordBlock& b, double& dt);
   void curve(const KeywordBlock& b, bool titled);
   void body_load(const KeywordBlock& b, int axis);
+  void measure_region(const KeywordBlock& b);
 
   world::WorldModel& model_;
   std::vector<BodyLoadCard> body_cards_;

@@ -53,6 +53,7 @@ static void def_inits(void) {
   CHECK_DEF_INIT(demfem_host_surface_def, demfem_host_surface_def_init);
   CHECK_DEF_INIT(demfem_domain_def, demfem_domain_def_init);
   CHECK_DEF_INIT(demfem_fe_motion_def, demfem_fe_motion_def_init);
+  CHECK_DEF_INIT(demfem_measure_region_def, demfem_measure_region_def_init);
 
   /* The defaults the header documents. */
   {
@@ -107,6 +108,8 @@ static void null_world(void) {
   demfem_domain_def domain = valid_domain();
   demfem_fe_motion_def motion = valid_motion();
   demfem_stats stats;
+  demfem_measure_region_def region_def;
+  demfem_measurement measurement;
   demfem_view view;
   demfem_id id = 0;
   double t, buf[12];
@@ -153,6 +156,13 @@ static void null_world(void) {
   REFUSED(demfem_world_time_step(NULL, &t), IA);
   REFUSED(demfem_world_steps(NULL, &n), IA);
   REFUSED(demfem_world_stats(NULL, &stats), IA);
+  CHECK_STATUS(demfem_measure_region_def_default(&region_def), OK);
+  region_def.id = 1;
+  region_def.x2 = region_def.y2 = region_def.z2 = 1.0;
+  measurement.size = sizeof measurement;
+  REFUSED(demfem_measure_region_add(NULL, &region_def, &id), IA);
+  REFUSED(demfem_measure_region_find(NULL, 1, &id), IA);
+  REFUSED(demfem_measure(NULL, 1, &measurement), IA);
   REFUSED(demfem_host_surface_set_state(NULL, 1, 4, plate_x, NULL), IA);
   REFUSED(demfem_world_advance(NULL, 1.0e-5, &n), IA);
   REFUSED(demfem_host_surface_forces(NULL, 1, 4, buf, NULL), IA);

@@ -36,6 +36,20 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
                 "*DATABASE_GLSTAT / *DATABASE_BINARY_D3PLOT: field " + e->field + " " + e->rule);
   glstat_clock_.interval = output_.glstat_dt;
   states_clock_.interval = output_.d3plot_dt;
+  for (const MeasureRegion& r : m.measure_regions) {
+    if (FieldCheck e = r.check())
+      throw Error(Status::InvalidInput,
+                  "*DEMFEM_MEASURE_REGION " + std::to_string(r.id) + ": field " + e->field + " " + e->rule);
+    for (const MeasureRegion& q : regions_)
+      if (q.id == r.id)
+        throw Error(Status::InvalidInput, "*DEMFEM_MEASURE_REGION " + std::to_string(r.id) +
+                                              ": the ID is already used by another region");
+    regions_.push_back(r);
+    Clock c;
+    c.interval = r.dt > 0.0 ? r.dt : output_.glstat_dt;  // DT 0: the glstat interval
+    region_clocks_.push_back(c);
+  }
+  measure_any_step_ = m.measure_any_step;
   const double dtinit = m.time.dtinit;
   // Spheres to come (from a source) limit the step as those there do.
   const bool spheres = m.spheres.size() > 0 || !m.dem.injections.empty();
@@ -168,13 +182,43 @@ void World::check_run_length() const {
 }
 
 OutputsDue World::outputs_due() const {
-  return {glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt())};
+  OutputsDue due{glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt()), {}};
+  for (const Clock& c : region_clocks_) due.regions.push_back(c.due(time(), dt()));
+  return due;
 }
+
+OutputsDue World::all_outputs() const { return {true, true, std::vector<uint8_t>(regions_.size(), 1)}; }
 
 void World::outputs_written(const OutputsDue& written) {
   if (!written.any()) return;
   glstat_clock_.advance(time(), dt());
   states_clock_.advance(time(), dt());
+  for (Clock& c : region_clocks_) c.advance(time(), dt());
+}
+
+bool World::measure_due_next() const {
+  if (regions_.empty()) return false;
+  if (measure_any_step_) return true;
+  const double t_next = time() + dt();
+  if (t_next >= end_time() - 1e-9 * dt()) return true;
+  if (time_control_.end_cycle > 0 && steps() + 1 >= time_control_.end_cycle) return true;
+  for (const Clock& c : region_clocks_)
+    if (c.due(t_next, dt())) return true;
+  return false;
+}
+
+Measurement World::measure(const MeasureRegion& region) const {
+  std::vector<PointContact> surface;
+  for (const coupling::DeSurfaceCoupling& c : couplings_)
+    surface.insert(surface.end(), c.point_contacts().begin(), c.point_contacts().end());
+  return demfem::measure(region, *sim_, surface);
+}
+
+Status World::measure(size_t k, Measurement& out) const {
+  if (k >= regions_.size()) return Status::InvalidArgument;
+  if (!sim_->contact_forces_current()) return Status::WrongPhase;
+  out = measure(regions_[k]);
+  return Status::Ok;
 }
 
 bool World::energy_due_next() const {
@@ -201,7 +245,7 @@ Status World::step_once(bool energy) {
   // The energy guard looks at least every kEnergyCheckSteps steps (summing
   // the energies changes no force: the steps stay the same bits).
   energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;
-  const Status sd = sim_->step(energy);
+  const Status sd = sim_->step(energy, measure_due_next());
   if (sd != Status::Ok) return fail(sd, sim_->last_error());
   if (fem_) {
     const Status s = fem_->step();

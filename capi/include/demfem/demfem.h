@@ -509,6 +509,49 @@ typedef struct demfem_stats {
 DEMFEM_API demfem_status demfem_world_stats(const demfem_world* world, demfem_stats* stats);
 
 /* ---------------------------------------------------------------------------
+ * Measurement regions (*DEMFEM_MEASURE_REGION): what a box or a cylinder of
+ * the packing holds and the stress its contacts carry (docs/keywords.md)
+ * ------------------------------------------------------------------------- */
+
+#define DEMFEM_REGION_BOX 1      /* corners (x1, y1, z1) and (x2, y2, z2) */
+#define DEMFEM_REGION_CYLINDER 2 /* axis from (x1, y1, z1) to (x2, y2, z2), radius r */
+
+typedef struct demfem_measure_region_def {
+  int64_t size;
+  int64_t id;   /* positive, unique: demfem_world_run writes measure_<id>.csv */
+  int32_t type; /* DEMFEM_REGION_* (default box) */
+  int32_t reserved;
+  double dt; /* measure_<id>.csv's interval in demfem_world_run (0: the glstat one) */
+  double x1, y1, z1, x2, y2, z2, r;
+} demfem_measure_region_def;
+DEMFEM_API demfem_status demfem_measure_region_def_init(demfem_measure_region_def* def, int64_t size);
+#define demfem_measure_region_def_default(def) demfem_measure_region_def_init((def), (int64_t)sizeof(*(def)))
+/* Building phase. A world with regions (added here or by its deck) keeps
+ * its contact forces at every step, so that demfem_measure answers at any
+ * time (a store per contact per step). */
+DEMFEM_API demfem_status demfem_measure_region_add(demfem_world* world, const demfem_measure_region_def* def,
+                                                   demfem_id* region);
+/* The region of a deck's *DEMFEM_MEASURE_REGION by its ID (either phase). */
+DEMFEM_API demfem_status demfem_measure_region_find(const demfem_world* world, int64_t region_id,
+                                                    demfem_id* region);
+
+/* What a region holds at the current time (measure_<id>.csv's columns):
+ * spheres counted by centre, their volume over the region's, the
+ * coordination (2 x contacts / spheres; a contact with one centre outside
+ * counts one half) with and without the rattlers, and the Love-Weber stress
+ * of the contacts with spheres, walls, FE surfaces and bonds, tension
+ * positive. */
+typedef struct demfem_measurement {
+  int64_t size; /* set by the caller: sizeof(demfem_measurement) */
+  double time;
+  int64_t spheres;
+  double solid_fraction, coordination, coordination_mech;
+  double stress[6]; /* xx, yy, zz, xy, yz, zx */
+} demfem_measurement;
+/* Running phase; out->size must be set (the library fills what it holds). */
+DEMFEM_API demfem_status demfem_measure(const demfem_world* world, demfem_id region, demfem_measurement* out);
+
+/* ---------------------------------------------------------------------------
  * Host coupling: the push cycle
  *
  *   per host step of length H, from host time t to t + H:

@@ -99,6 +99,9 @@ class Bonds {
   const std::vector<double>& shear_stiffness() const { return ks_; }
   const std::vector<double>& length() const { return d0_; }
   const std::vector<double>& tau() const { return tau_; }
+  // The springs' force on sphere b of bond k at the last step (n: the unit
+  // vector from a to b now); the ALPHA dashpot's share is not kept.
+  Vec3 spring_force_on_b(size_t k, const Vec3& n) const { return -fn_[k] * n + fs_[k]; }
 
  private:
   void rebuild_intact_pairs();

@@ -50,9 +50,13 @@ struct ForceStats {
   double deep = -std::numeric_limits<double>::infinity();
 };
 
-ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy);
+// `record` (nullptr: none) receives each pair's or wall candidate's force
+// on the sphere (on the owner, from its partner; zero where there is none):
+// [nl.pairs()] / [wc.size()].
+ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
+                       Vec3* record = nullptr);
 ForceStats wall_forces(const ContactParameters& cp, const std::vector<PlanarWall>& walls, Particles& p,
-                       WallContacts& wc, double dt, bool energy);
+                       WallContacts& wc, double dt, bool energy, Vec3* record = nullptr);
 // The capillary bridges' potential (<= 0) at the current positions, for the
 // energy steps: a pass of its own, so the force kernel carries nothing of it.
 double capillary_energy(const ContactParameters& cp, const Particles& p, const NeighbourList& nl);

@@ -44,6 +44,14 @@ struct DeWork {
   double host = 0.0;
 };
 
+// The contact forces of one step, kept when asked: what a measurement
+// (measure.hpp) needs, valid until the next step or refresh.
+struct ContactForceRecord {
+  std::vector<Vec3> pair;  // [neighbour pairs] on the owner from its partner (zero: none)
+  std::vector<Vec3> wall;  // [wall candidates] on the sphere
+  int64_t step = -1;       // Simulation::steps() when recorded
+};
+
 class Simulation {
  public:
   // Validates the model and the spheres (throws demfem::Error naming the
@@ -54,9 +62,16 @@ class Simulation {
   Simulation(Model model, Particles particles, Loading loading = {}, TimeControl time = {});
 
   // Advances one step. With `energy`, this step's force pass also sums the
-  // elastic energy of the contacts. Never throws; a blow-up returns
-  // NonFiniteState with a message in last_error().
-  Status step(bool energy = false);
+  // elastic energy of the contacts; with `record` (or after
+  // record_contact_forces(true)) it keeps each contact's force. Never
+  // throws; a blow-up returns NonFiniteState with a message in last_error().
+  Status step(bool energy = false, bool record = false);
+  // Keep the contact forces on every step (a host that measures at any
+  // time); refresh() always keeps them.
+  void record_contact_forces(bool every_step) { record_always_ = every_step; }
+  const ContactForceRecord& contact_forces() const { return record_; }
+  // Whether contact_forces() are those of the current state.
+  bool contact_forces_current() const { return record_.step == steps_ && !locked_; }
 
   const Model& model() const { return model_; }
   const Loading& loading() const { return loading_; }
@@ -139,7 +154,7 @@ class Simulation {
   void validate() const;
   void rebuild(bool force_sort);
   bool inject();  // the injections' spheres of this step; true if any
-  void compute_forces(bool energy);
+  void compute_forces(bool energy, bool record);
   Status fail(Status s, std::string msg);
   // The blow-up guard: a contact deeper than kDeepOverlap of the radius.
   std::string deep_overlap_message() const;
@@ -170,6 +185,8 @@ class Simulation {
   Bonds bonds_;
   int64_t next_id_ = 1;  // of the next injected sphere
   ForceStats last_, last_wall_;
+  ContactForceRecord record_;
+  bool record_always_ = false;
   double capillary_energy_ = 0.0;  // of the last energy step
   // Sum of m v over the spheres (v as stored: after the kick, the drift's
   // velocity) and of m, kept by the kick from the sum of the forces and

@@ -16,6 +16,7 @@
 
 #include "demfem/base/status.hpp"
 #include "demfem/core/contact_model.hpp"
+#include "demfem/core/measure.hpp"
 #include "demfem/core/overlaps.hpp"
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/broad_phase.hpp"
@@ -67,6 +68,9 @@ class DeSurfaceCoupling {
   int64_t searches() const { return searches_; }  // broad-phase searches so far
   size_t candidates() const { return cand_.pairs(); }
   const std::vector<SurfaceForce>& surface_forces() const { return part_force_; }
+  // The contacts of the last call as the spheres feel them (the force on
+  // the sphere, the contact point less its centre): for measurements.
+  const std::vector<PointContact>& point_contacts() const { return point_contacts_; }
   // For the World's energy balance: the elastic energy of the contacts'
   // springs in the last call; the work the contact forces have done on the
   // structure since the start (both half steps of each force, as the
@@ -213,6 +217,7 @@ class DeSurfaceCoupling {
   Candidates remapped_, fresh_cand_;
   int64_t contacts_ = 0;
   std::vector<Reaction> reactions_;  // of the last call
+  std::vector<PointContact> point_contacts_;
   int64_t reactions_fem_step_ = -1;  // Structure::steps() at the last call
   double elastic_energy_ = 0.0, work_on_surface_ = 0.0, belt_work_ = 0.0, belt_power_ = 0.0;
   Overlap deepest_;

@@ -68,6 +68,23 @@ class RcforcWriter {
   std::string path_;
 };
 
+// measure_ID.csv: time,spheres,solid_fraction,coordination,
+// coordination_mech,sxx,syy,szz,sxy,syz,szx, a row per output of one
+// *DEMFEM_MEASURE_REGION (Measurement in core/measure.hpp; stresses tension
+// positive).
+class MeasureWriter {
+ public:
+  explicit MeasureWriter(const std::string& path);  // throws Error(IoError)
+  ~MeasureWriter();
+  MeasureWriter(const MeasureWriter&) = delete;
+  MeasureWriter& operator=(const MeasureWriter&) = delete;
+  void write(const Measurement& m);
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
 // states.h5: a group /states/NNNNNN per output with `time` and the datasets
 // id (N, int64), position, velocity, angular_velocity, force (N x 3), radius (N).
 // `force` is the contact force (spheres and walls), without body loads.
@@ -98,7 +115,9 @@ class StatesWriter {
 };
 
 // The result files of a run in one directory: glstat.csv, states.h5 +
-// states.xdmf, and with rigid parts rbforc.csv, with couplings rcforc.csv.
+// states.xdmf, and with rigid parts rbforc.csv, with couplings rcforc.csv,
+// with measurement regions measure_ID.csv (a row where the contact forces
+// of the step were kept: not after a step that failed).
 // Written from a World; they hold no state of the run, only open files.
 class OutputFiles {
  public:
@@ -116,6 +135,7 @@ class OutputFiles {
   std::unique_ptr<StatesWriter> states_;
   std::unique_ptr<RbforcWriter> rbforc_;
   std::unique_ptr<RcforcWriter> rcforc_;
+  std::vector<std::unique_ptr<MeasureWriter>> measures_;  // [measure regions]
 };
 
 struct Summary {

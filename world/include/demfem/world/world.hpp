@@ -25,9 +25,19 @@ namespace demfem::world {
 
 // Which outputs are due now.
 struct OutputsDue {
-  bool glstat = false;  // glstat.csv, rbforc.csv, rcforc.csv
-  bool states = false;  // states.h5
-  bool any() const { return glstat || states; }
+  bool glstat = false;           // glstat.csv, rbforc.csv, rcforc.csv
+  bool states = false;           // states.h5
+  std::vector<uint8_t> regions;  // [measure regions] measure_ID.csv
+  bool any() const {
+    return glstat || states || std::find(regions.begin(), regions.end(), 1) != regions.end();
+  }
+  // What this one has that `done` has not.
+  OutputsDue except(const OutputsDue& done) const {
+    OutputsDue rest{glstat && !done.glstat, states && !done.states, regions};
+    for (size_t k = 0; k < rest.regions.size() && k < done.regions.size(); ++k)
+      rest.regions[k] = regions[k] && !done.regions[k];
+    return rest;
+  }
 };
 
 // More steps than any run needs: 1e10 steps of one sphere take hours.
@@ -112,6 +122,7 @@ class World {
   // is due at the current time (an interval of 0: never, the run writes the
   // start and the end); outputs_written() moves both streams past now.
   OutputsDue outputs_due() const;
+  OutputsDue all_outputs() const;  // every stream (the start and the end of a run)
   void outputs_written(const OutputsDue& written);
   // Whether the next step ends on a glstat output or at the end time (it
   // then sums the contacts' elastic energy).
@@ -122,6 +133,16 @@ class World {
   // The kinetic energy a host's velocities add counts as its work
   // (Simulation::work); positions a host writes start the balance over
   // (particles_changed).
+
+  // The measurement regions (*DEMFEM_MEASURE_REGION) and what region k
+  // holds now, from the contact forces of the last step. Fails
+  // (WrongPhase) when that step did not keep them: the World keeps them on
+  // the steps a region is due and the last, or on every step with
+  // WorldModel::measure_any_step.
+  const std::vector<MeasureRegion>& measure_regions() const { return regions_; }
+  Status measure(size_t k, Measurement& out) const;
+  // Region k's measurement, the contacts with FE surfaces included.
+  Measurement measure(const MeasureRegion& region) const;
 
   // Whether the end time, or the end cycle (ENDCYC), is reached.
   bool finished() const {
@@ -208,6 +229,11 @@ class World {
   std::vector<Host> hosts_;
   double stable_dt_ = 0.0;
   Clock glstat_clock_, states_clock_;
+  std::vector<MeasureRegion> regions_;
+  std::vector<Clock> region_clocks_;
+  bool measure_any_step_ = false;
+  // Whether the step after this one ends on a region's output (or the run's end).
+  bool measure_due_next() const;
   std::string error_;
   std::vector<std::string> warnings_;
   double initial_energy_ = 0.0;  // EnergyBalance::initial

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "demfem/base/loading.hpp"
+#include "demfem/core/measure.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/particles.hpp"
 #include "demfem/coupling/definition.hpp"
@@ -50,9 +51,14 @@ struct WorldModel {
   // their spheres and FE parts resolved.
   std::vector<coupling::CouplingDefinition> couplings;
   std::vector<HostSurfaceSpec> hosts;
-  TimeControl time;                   // *CONTROL_TERMINATION, *CONTROL_TIMESTEP
-  OutputSchedule output;              // *DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT
-  Loading loading;                    // *DEFINE_CURVE, *LOAD_BODY_X/Y/Z: for the DEM and the FE parts
+  TimeControl time;       // *CONTROL_TERMINATION, *CONTROL_TIMESTEP
+  OutputSchedule output;  // *DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT
+  Loading loading;        // *DEFINE_CURVE, *LOAD_BODY_X/Y/Z: for the DEM and the FE parts
+  // *DEMFEM_MEASURE_REGION: measured at their intervals (measure_ID.csv).
+  std::vector<MeasureRegion> measure_regions;
+  // A host measures whenever it likes (the C API): keep the contact forces
+  // of every step, not only of the steps a region is due.
+  bool measure_any_step = false;
   std::vector<std::string> warnings;  // e.g. the list of ignored keywords
 };
 
