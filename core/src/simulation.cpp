@@ -245,6 +245,7 @@ void Simulation::compute_forces(bool energy, bool record) {
   }
   if (energy) {
     last_.elastic_energy += last_wall_.elastic_energy;
+    elastic_energy_ = last_.elastic_energy;  // kept to the next energy step
     capillary_energy_ = capillary_energy(cp_, p_, nl_);
   }
 }
@@ -492,7 +493,7 @@ Energies Simulation::energies() const {
     e.kinetic += 0.5 * p_.mass(i) * norm2(synchronous_v(i));
     e.rotational += 0.5 * p_.inertia(i) * norm2(synchronous_w(i));
   }
-  e.elastic = last_.elastic_energy;
+  e.elastic = elastic_energy_;
   e.capillary = capillary_energy_;
   return e;
 }

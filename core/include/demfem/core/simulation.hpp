@@ -188,6 +188,7 @@ class Simulation {
   ContactForceRecord record_;
   bool record_always_ = false;
   double capillary_energy_ = 0.0;  // of the last energy step
+  double elastic_energy_ = 0.0;    // of the last energy step (contacts, walls, bonds)
   // Sum of m v over the spheres (v as stored: after the kick, the drift's
   // velocity) and of m, kept by the kick from the sum of the forces and
   // counted anew at every list build.
