@@ -135,8 +135,9 @@ void Model::validate(const Loading& loading) const {
     } else {
       check_node(m.node, "*BOUNDARY_PRESCRIBED_MOTION");
     }
-    check_curve(m.curve, "*BOUNDARY_PRESCRIBED_MOTION");
     if (!valid_dof(m.dof)) invalid("*BOUNDARY_PRESCRIBED_MOTION: DOF must be 1-3 or 5-7");
+    if (m.servo) continue;  // its velocity comes from the run, not a curve
+    check_curve(m.curve, "*BOUNDARY_PRESCRIBED_MOTION");
     if (m.vad < 0 || m.vad > 2) invalid("*BOUNDARY_PRESCRIBED_MOTION: VAD must be 0, 1 or 2");
   }
   for (const BodyLoad& b : loading.body_loads) check_curve(b.curve, "*LOAD_BODY");

@@ -51,6 +51,7 @@ Structure::Structure(Model model, Loading loading, double tssfac)
   fext_.assign(n, {});
   mext_.assign(n, {});
   mass_.assign(n, 0.0);
+  servo_velocity_.assign(model_.motions.size(), 0.0);
   rot_inertia_.assign(n, 0.0);
   fixed_.assign(n, 0u);
   body_of_node_.assign(n, -1);
@@ -306,7 +307,8 @@ Status Structure::step() {
     const int k = dof_axis(pm.dof);
     double& q = dof_rotation(pm.dof) ? w_[i][k] : v_[i][k];
     const double m = dof_rotation(pm.dof) ? rot_inertia_[i] : mass_[i];
-    const double target = prescribed_velocity(loading_, pm, t, kick, dt_, q);
+    const double target = pm.servo ? servo_velocity_[static_cast<size_t>(&pm - model_.motions.data())]
+                                   : prescribed_velocity(loading_, pm, t, kick, dt_, q);
     const double q_old = dof_rotation(pm.dof) ? w_old_of(i)[k] : v_old_of(i)[k];
     constraint_work += reaction_work(m * (target - q), q_old, target);
     q = target;
@@ -323,14 +325,18 @@ Status Structure::step() {
     for (const PrescribedMotion& pm : model_.motions) {
       if (pm.rigid_part != body_part_[b] || !active(pm, t)) continue;
       const int k = dof_axis(pm.dof);
+      auto target = [&](double current) {
+        return pm.servo ? servo_velocity_[static_cast<size_t>(&pm - model_.motions.data())]
+                        : prescribed_velocity(loading_, pm, t, kick, dt_, current);
+      };
       if (dof_rotation(pm.dof)) {
         Vec3 w = body.angular_velocity();
-        w[k] = prescribed_velocity(loading_, pm, t, kick, dt_, w[k]);
+        w[k] = target(w[k]);
         body.set_angular_velocity_components(w, 1u << k);
         hold_r |= 1u << k;
       } else {
         Vec3 v = body.velocity();
-        v[k] = prescribed_velocity(loading_, pm, t, kick, dt_, v[k]);
+        v[k] = target(v[k]);
         body.set_velocity_components(v, 1u << k);
         hold_t |= 1u << k;
       }

@@ -14,6 +14,7 @@ const Layout kCard1 = {{"DESID", 10}, {"SURFID", 10}, {"DESTYP", 10}, {"SURFTYP"
 const Layout kCard2 = {{"FRICS", 10}, {"FRICD", 10}, {"DAMP", 10}, {"BSORT", 10},
                        {"LCVX", 10},  {"LCVY", 10},  {"LCVZ", 10}, {"WEARC", 10}};
 const Layout kCard4 = {{"SFP", 10}, {"SFT", 10}, {"CID_RCF", 10}, {"BT", 10}, {"DT", 10}};
+const Layout kServo = {{"PID", 10}, {"DOF", 10}, {"LCID", 10}, {"SF", 10}, {"GAIN", 10}, {"VMAX", 10}};
 
 }  // namespace
 
@@ -22,6 +23,7 @@ bool CouplingKeywords::read(const KeywordBlock& b) {
   static const std::vector<KeywordEntry<C>> table = {
       {"DEFINE_DE_TO_SURFACE_COUPLING", [](C& k, const KeywordBlock& kb) { k.coupling(kb, 0); }},
       {"DEFINE_DE_TO_SURFACE_COUPLING_TITLE", [](C& k, const KeywordBlock& kb) { k.coupling(kb, 1); }},
+      {"DEMFEM_SERVO", [](C& k, const KeywordBlock& kb) { k.servo(kb); }},
   };
   return dispatch(*this, table, b);
 }
@@ -82,6 +84,41 @@ void CouplingKeywords::coupling(const KeywordBlock& b, size_t first) {
     check(w, d.check());
   }
   entries_.push_back(std::move(e));
+}
+
+// *DEMFEM_SERVO (demfem extension): one card per servo, PID, DOF, LCID, SF,
+// GAIN, VMAX. The rules are ServoDefinition::check's.
+void CouplingKeywords::servo(const KeywordBlock& b) {
+  if (b.cards.empty()) need_cards(b, 1);
+  for (const Card& card : b.cards) {
+    const Where w{file_, b.name, card.line};
+    const CardFields f(card, kServo, w);
+    ServoEntry e{{}, f.integer(2, 0), w};
+    world::ServoDefinition& s = e.def;
+    s.part_id = f.integer(0, 0);
+    if (s.part_id <= 0) fail(w, "field PID must be a positive part id (a *MAT_RIGID part)");
+    const int64_t dof = f.integer(1, 0);
+    s.dof = dof >= 1 && dof <= 3 ? static_cast<int>(dof) : 0;
+    s.scale = f.real(3);
+    s.gain = f.real(4);
+    s.vmax = f.real(5);
+    check(w, s.check(), "servo of part " + str(s.part_id) + ": ");
+    if (e.lcid < 0) fail(w, "field LCID must be a curve id (0 or blank: constant 1)");
+    servos_.push_back(e);
+  }
+}
+
+std::vector<world::ServoDefinition> CouplingKeywords::build_servos(const CouplingView& in) const {
+  std::vector<world::ServoDefinition> out;
+  for (const ServoEntry& e : servos_) {
+    world::ServoDefinition s = e.def;
+    s.part = in.fem.part_index(s.part_id);
+    if (s.part < 0)
+      fail(e.where, "field PID: part " + str(s.part_id) + " is not an FE part (*PART with a shell section)");
+    if (e.lcid != 0) s.curve = curve_index(in.curves, e.lcid, e.where, "field LCID: ");
+    out.push_back(s);
+  }
+  return out;
 }
 
 std::vector<coupling::CouplingDefinition> CouplingKeywords::build(const CouplingView& in,

@@ -1,5 +1,6 @@
 #pragma once
-// *DEFINE_DE_TO_SURFACE_COUPLING: its cards are read as they come and
+// *DEFINE_DE_TO_SURFACE_COUPLING and *DEMFEM_SERVO (the force a servo
+// follows is the couplings'): their cards are read as they come and
 // resolved into coupling::CouplingDefinition once the spheres, the FE parts,
 // the sets and the curves of the whole deck are known. The accepted fields
 // are documented in docs/keywords.md.
@@ -15,6 +16,7 @@
 #include "demfem/coupling/definition.hpp"
 #include "demfem/fem/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
+#include "demfem/world/servo.hpp"
 #include "fem_keywords.hpp"
 #include "keyword_family.hpp"
 
@@ -42,6 +44,8 @@ class CouplingKeywords : public KeywordFamily {
   // and field.
   std::vector<coupling::CouplingDefinition> build(const CouplingView& in,
                                                   std::vector<std::string>& warnings) const;
+  // *DEMFEM_SERVO: their parts and curves resolved.
+  std::vector<world::ServoDefinition> build_servos(const CouplingView& in) const;
 
  private:
   struct Entry {
@@ -50,9 +54,17 @@ class CouplingKeywords : public KeywordFamily {
     Where card1, card2;
   };
 
+  struct ServoEntry {
+    world::ServoDefinition def;  // the fields; part and curve not yet resolved
+    int64_t lcid;
+    Where where;
+  };
+
   void coupling(const KeywordBlock& b, size_t first);
+  void servo(const KeywordBlock& b);
 
   std::vector<Entry> entries_;
+  std::vector<ServoEntry> servos_;
 };
 
 }  // namespace demfem::io

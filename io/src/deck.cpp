@@ -260,6 +260,7 @@ class DeckBuilder : public KeywordSink {
                                  fem_.part_sets(),
                                  deck_.fem};
     deck_.couplings = couplings_.build(couplings, deck_.warnings);
+    deck_.servos = couplings_.build_servos(couplings);
     // Injected spheres are numbered above every *NODE.
     for (const NodeCard& nc : nodes) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
     sources_.build(model);

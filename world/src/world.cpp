@@ -54,6 +54,10 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
   // Spheres to come (from a source) limit the step as those there do.
   const bool spheres = m.spheres.size() > 0 || !m.dem.injections.empty();
   check_node_ids(m);
+  servos_ = m.servos;
+  if (!servos_.empty() && m.fem.nodes() == 0)
+    throw Error(Status::InvalidInput, "*DEMFEM_SERVO: the model has no FE part to drive");
+  add_servo_motions(m.fem);
   std::vector<HostSurfaceSpec> hosts = std::move(m.hosts);
   std::vector<uint32_t> first_node;
   add_host_parts(m.fem, m.spheres, m.dem.parts.size(), hosts, first_node);
@@ -87,6 +91,15 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
   }
   stable_dt_ = sim_->dt();
   check_run_length();
+  for (const ServoDefinition& sv : servos_) {
+    bool felt = false;
+    for (const coupling::DeSurfaceCoupling& c : couplings_)
+      for (const coupling::SurfaceForce& f : c.surface_forces()) felt = felt || f.part_id == sv.part_id;
+    if (!felt)
+      throw Error(Status::InvalidInput, "*DEMFEM_SERVO of part " + std::to_string(sv.part_id) +
+                                            ": the part is the surface of no *DEFINE_DE_TO_SURFACE_COUPLING, "
+                                            "so no contact force would ever reach the servo");
+  }
   for (size_t s = 0; s < hosts.size(); ++s) {
     Host h;
     h.first = first_node[s];
@@ -242,6 +255,7 @@ Status World::step(bool energy) {
 }
 
 Status World::step_once(bool energy) {
+  if (!servos_.empty()) drive_servos();  // from the contact forces of now
   // The energy guard looks at least every kEnergyCheckSteps steps (summing
   // the energies changes no force: the steps stay the same bits).
   energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;

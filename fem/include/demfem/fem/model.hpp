@@ -66,6 +66,9 @@ struct SegmentPressure {
 
 // *BOUNDARY_PRESCRIBED_MOTION_NODE / _RIGID: one dof (1-3, 5-7) follows
 // SF * curve(t), as a velocity (VAD 0), acceleration (1) or displacement (2).
+// `servo`: the velocity is not a curve's but the one the run sets before
+// each step (Structure::set_servo_velocity; a servo-controlled platen,
+// world/servo.hpp); vad, curve and scale are then unused.
 struct PrescribedMotion {
   int32_t node = -1;        // a node index, or -1 for a rigid part
   int32_t rigid_part = -1;  // part index (for _RIGID)
@@ -75,6 +78,7 @@ struct PrescribedMotion {
   double scale = 1.0;
   double birth = 0.0;
   double death = 1e28;
+  bool servo = false;
 };
 
 // *DAMPING_GLOBAL: mass-proportional damping f = -D m v with D = VALDMP

@@ -92,6 +92,10 @@ class Structure {
   // half step too (dt/2 times their power with the current velocities): the
   // step counts the first half itself, as for every external force.
   void add_external_work(double work) { work_.external += work; }
+  // The velocity of servo motion k (model().motions[k].servo) over the next
+  // step; 0 until set.
+  void set_servo_velocity(size_t motion, double v) { servo_velocity_[motion] = v; }
+  double servo_velocity(size_t motion) const { return servo_velocity_[motion]; }
   // A node of a *MAT_NULL part that a host drives (fixed in x, y and z, so
   // the step never kicks it): its position and velocity, set after step().
   void drive_node(size_t node, const Vec3& x, const Vec3& v) {
@@ -152,6 +156,7 @@ class Structure {
   std::vector<double> body_contact_inv_mass_;  // [n] for nodes of rigid bodies (contact_inverse_mass)
   std::vector<unsigned> fixed_;                // [n] constraint bits
   std::vector<Vec3> v_before_, w_before_;      // [n] scratch: velocities before the kick (prescribed motion)
+  std::vector<double> servo_velocity_;         // [motions] of the servo motions
   Vec3 gravity_;                               // body acceleration of the last force evaluation
   double dt_ = 0.0;
   double time_ = 0.0;

@@ -140,6 +140,12 @@ class World {
   // the steps a region is due and the last, or on every step with
   // WorldModel::measure_any_step.
   const std::vector<MeasureRegion>& measure_regions() const { return regions_; }
+
+  // The servos (*DEMFEM_SERVO) and, for servo k, the contact force along
+  // its DOF that set its velocity for the step to come, and that velocity.
+  const std::vector<ServoDefinition>& servos() const { return servos_; }
+  double servo_force(size_t k) const;
+  double servo_velocity(size_t k) const { return fem_->servo_velocity(servo_motion_[k]); }
   Status measure(size_t k, Measurement& out) const;
   // Region k's measurement, the contacts with FE surfaces included.
   Measurement measure(const MeasureRegion& region) const;
@@ -229,6 +235,11 @@ class World {
   std::vector<Host> hosts_;
   double stable_dt_ = 0.0;
   Clock glstat_clock_, states_clock_;
+  std::vector<ServoDefinition> servos_;
+  std::vector<size_t> servo_motion_;  // [servos] index into the FE model's motions
+  // Sets each servo's velocity for the next step from the forces of now.
+  void drive_servos();
+  void add_servo_motions(fem::Model& fm);
   std::vector<MeasureRegion> regions_;
   std::vector<Clock> region_clocks_;
   bool measure_any_step_ = false;
