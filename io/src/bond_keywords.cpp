@@ -53,13 +53,13 @@ void BondKeywords::spheres(const CardFields& f1, Entry& e) const {
 
 void BondKeywords::cards(const KeywordBlock& b, size_t first, size_t least, size_t most,
                          const std::string& expects) const {
-  if (b.cards.size() < first + least) fail(Where{file_, b.name, b.line}, "expects " + expects);
+  if (b.cards.size() < first + least) fail(Where{file_of(b), b.name, b.line}, "expects " + expects);
   if (b.cards.size() > first + most)
-    fail(Where{file_, b.name, b.cards[first + most].line}, "unexpected extra card");
+    fail(Where{file_of(b), b.name, b.cards[first + most].line}, "unexpected extra card");
 }
 
 void BondKeywords::bond(const KeywordBlock& b, size_t first) {
-  auto at = [&](size_t c) { return Where{file_, b.name, b.cards[c].line}; };
+  auto at = [&](size_t c) { return Where{file_of(b), b.name, b.cards[c].line}; };
   cards(b, first, 2, 3,
         "card 1 (SID, STYPE, BDFORM, ...) and card 2 (PBN, PBS, PBN_S, PBS_S, SFA, ALPHA, BENDSF, MAXGAP)");
   Entry e;
@@ -105,7 +105,7 @@ void BondKeywords::bond(const KeywordBlock& b, size_t first) {
 }
 
 void BondKeywords::hbond(const KeywordBlock& b, size_t first) {
-  auto at = [&](size_t c) { return Where{file_, b.name, b.cards[c].line}; };
+  auto at = [&](size_t c) { return Where{file_of(b), b.name, b.cards[c].line}; };
   cards(b, first, 1, 2,
         "card 1 (SID, STYPE, IDIM, PRECRK, PACK, THICK, PARALLEL) and card 2 (PBK_SF, PBS_SF, FRGK, FRGS, "
         "BONDR, ALPHA; optional)");
@@ -133,7 +133,7 @@ void BondKeywords::hbond(const KeywordBlock& b, size_t first) {
   // Card 2 may be left out (a trailing blank card is spacing): its defaults.
   const Card blank{b.cards[first].line + 1, ""};
   const Card& c2 = b.cards.size() > first + 1 ? b.cards[first + 1] : blank;
-  const Where w2{file_, b.name, c2.line};
+  const Where w2{file_of(b), b.name, c2.line};
   const CardFields f2(c2, kHCard2, w2);
   auto one_if_zero = [](double v) { return v == 0.0 ? 1.0 : v; };
   d.pbk_sf = one_if_zero(f2.real(0, 0.0));

@@ -29,12 +29,12 @@ bool CouplingKeywords::read(const KeywordBlock& b) {
 }
 
 void CouplingKeywords::coupling(const KeywordBlock& b, size_t first) {
-  auto at = [&](size_t c) { return Where{file_, b.name, b.cards[c].line}; };
+  auto at = [&](size_t c) { return Where{file_of(b), b.name, b.cards[c].line}; };
   // Card 2 may be left out (all its defaults): a blank card 2 that ends the
   // keyword is spacing to the reader.
   if (b.cards.size() < first + 1)
-    fail(Where{file_, b.name, b.line}, std::string("expects ") + (first ? "a title card and " : "") +
-                                           "card 1 (DESID, SURFID, DESTYP, SURFTYP)");
+    fail(Where{file_of(b), b.name, b.line}, std::string("expects ") + (first ? "a title card and " : "") +
+                                                "card 1 (DESID, SURFID, DESTYP, SURFTYP)");
   if (b.cards.size() > first + 3) fail(at(first + 3), "unexpected extra card (one coupling per keyword)");
   Entry e{};
   e.card1 = at(first);
@@ -91,7 +91,7 @@ void CouplingKeywords::coupling(const KeywordBlock& b, size_t first) {
 void CouplingKeywords::servo(const KeywordBlock& b) {
   if (b.cards.empty()) need_cards(b, 1);
   for (const Card& card : b.cards) {
-    const Where w{file_, b.name, card.line};
+    const Where w{file_of(b), b.name, card.line};
     const CardFields f(card, kServo, w);
     ServoEntry e{{}, f.integer(2, 0), w};
     world::ServoDefinition& s = e.def;

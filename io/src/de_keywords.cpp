@@ -58,13 +58,9 @@ void DeKeywords::material(const KeywordBlock& b, bool titled) {
 
 void DeKeywords::sphere_card(const KeywordBlock& b, const Card& c) {
   const CardFields f(c, kSphere, at(b, c.line));
-  const SphereCard sc{f.integer(0, 0),
-                      f.integer(1, 0),
-                      f.real(2),
-                      f.real(3),
-                      f.real(4),
-                      c.line,
-                      b.name == "ELEMENT_DISCRETE_SPHERE_VOLUME"};
+  const SphereCard sc{
+      f.integer(0, 0), f.integer(1, 0), f.real(2),   f.real(3),
+      f.real(4),       c.line,          file_ptr(b), b.name == "ELEMENT_DISCRETE_SPHERE_VOLUME"};
   const std::string node = "node " + str(sc.nid);
   if (!(sc.radius > 0.0)) fail(at(b, c.line), "field RADIUS of " + node + " must be positive");
   if (sc.mass < 0.0) fail(at(b, c.line), "field MASS of " + node + " must not be negative");
@@ -207,7 +203,7 @@ void DeKeywords::build_spheres(const DemView& in, Particles& p,
   p.reserve(sphere_cards_.size());
   index_of.reserve(sphere_cards_.size());
   for (const SphereCard& s : sphere_cards_) {
-    const Where w{file_, s.volume ? "ELEMENT_DISCRETE_SPHERE_VOLUME" : "ELEMENT_DISCRETE_SPHERE", s.line};
+    const Where w{*s.file, s.volume ? "ELEMENT_DISCRETE_SPHERE_VOLUME" : "ELEMENT_DISCRETE_SPHERE", s.line};
     const NodeCard* node = find_node(s.nid);
     if (!node) fail(w, "node " + str(s.nid) + " is not defined (*NODE)");
     const int32_t part = sphere_part(s.pid, in, w, "part " + str(s.pid) + " of node " + str(s.nid));
@@ -225,7 +221,8 @@ void DeKeywords::build_spheres(const DemView& in, Particles& p,
   for (size_t k = 1; k < index_of.size(); ++k)
     if (index_of[k].first == index_of[k - 1].first) {
       const SphereCard& twice = sphere_cards_[index_of[k].second];
-      fail({file_, twice.volume ? "ELEMENT_DISCRETE_SPHERE_VOLUME" : "ELEMENT_DISCRETE_SPHERE", twice.line},
+      fail({*twice.file, twice.volume ? "ELEMENT_DISCRETE_SPHERE_VOLUME" : "ELEMENT_DISCRETE_SPHERE",
+            twice.line},
            "node " + str(twice.nid) + " already is a discrete sphere");
     }
   std::vector<SphereCard>().swap(sphere_cards_);

@@ -43,6 +43,7 @@ class DeKeywords : public KeywordFamily {
     int64_t nid, pid;
     double mass, inertia, radius;
     int line;
+    const std::string* file;
     bool volume;
   };
   struct WallCard {

@@ -59,7 +59,7 @@ class SharedKeywords : public KeywordFamily {
     if (b.name == "NODE") return node(b, c);
     const CardFields f(c, kInitialVelocity, at(b, c.line));
     velocity_cards_.push_back({f.integer(0, 0), Vec3{f.real(1), f.real(2), f.real(3)},
-                               Vec3{f.real(4), f.real(5), f.real(6)}, c.line});
+                               Vec3{f.real(4), f.real(5), f.real(6)}, c.line, file_ptr(b)});
   }
 
   std::vector<NodeCard> nodes_;
@@ -73,7 +73,7 @@ class SharedKeywords : public KeywordFamily {
     const CardFields f(c, kNode, at(b, c.line));
     const int64_t nid = f.integer(0, -1);
     if (nid <= 0) fail(at(b, c.line), "field NID must be a positive node id");
-    nodes_.push_back({nid, Vec3{f.real(1), f.real(2), f.real(3)}, c.line});
+    nodes_.push_back({nid, Vec3{f.real(1), f.real(2), f.real(3)}, c.line, file_ptr(b)});
   }
 
   // *PART: a heading and a data card per part; *PART_INERTIA adds cards 3-5.
@@ -192,7 +192,7 @@ class DeckBuilder : public KeywordSink {
     Model& model = deck_.dem;
     for (int64_t secid : shared_.sections_)
       if (const int line = fem_.shell_section_line(secid))
-        fail({file_, "SECTION_SHELL", line},
+        fail({fem_.shell_section_file(secid), "SECTION_SHELL", line},
              "section " + str(secid) + " is defined twice (also a *SECTION_SOLID)");
     std::vector<PartCard> shell_parts;
     for (const PartCard& pc : shared_.part_cards_) {
@@ -235,7 +235,7 @@ class DeckBuilder : public KeywordSink {
     });
     for (size_t k = 1; k < nodes.size(); ++k)
       if (nodes[k].nid == nodes[k - 1].nid)
-        fail({file_, "NODE", nodes[k].line}, "node " + str(nodes[k].nid) + " is defined twice");
+        fail({*nodes[k].file, "NODE", nodes[k].line}, "node " + str(nodes[k].nid) + " is defined twice");
     // The spheres, walls and pairs; the run's body loads.
     std::vector<std::pair<int64_t, uint32_t>> index_of;  // (node id, sphere index), sorted by id
     de_.build({nodes, shell_parts, shared_.node_sets_}, deck_.spheres, index_of);

@@ -143,7 +143,7 @@ void FemKeywords::Build::materials_and_parts() {
 void FemKeywords::Build::elements() {
   std::vector<ShellCard>& shells = k.shells_;
   auto where = [&](const ShellCard& s) {
-    return Where{k.file_, s.thickness_keyword ? "ELEMENT_SHELL_THICKNESS" : "ELEMENT_SHELL", s.line};
+    return Where{*s.file, s.thickness_keyword ? "ELEMENT_SHELL_THICKNESS" : "ELEMENT_SHELL", s.line};
   };
   std::vector<int32_t> part(shells.size());
   for (size_t e = 0; e < shells.size(); ++e) {
@@ -379,7 +379,7 @@ void FemKeywords::Build::velocities() {
   }
   for (const VelocityCard& c : in.node_velocities) {
     Targets t;
-    add_node(t, c.nid, Where{k.file_, "INITIAL_VELOCITY_NODE", c.line}, "");
+    add_node(t, c.nid, Where{*c.file, "INITIAL_VELOCITY_NODE", c.line}, "");
     apply(t, c.v, c.w, false);
   }
   for (const GenerationCard& g : k.generations_) {

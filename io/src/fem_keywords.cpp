@@ -125,6 +125,12 @@ int FemKeywords::shell_section_line(int64_t secid) const {
   return 0;
 }
 
+const std::string& FemKeywords::shell_section_file(int64_t secid) const {
+  for (const SectionCard& s : sections_)
+    if (s.id == secid) return *s.file;
+  return file_;
+}
+
 std::string FemKeywords::material_keyword(int64_t mid) const {
   for (const MaterialCard& mc : materials_)
     if (mc.m.id == mid) return mc.m.kind == fem::MaterialKind::Rigid ? "*MAT_RIGID" : "*MAT_VISCOELASTIC";
@@ -151,6 +157,7 @@ void FemKeywords::shell_card(const KeywordBlock& b, const Card& c) {
     if (f.integer(k, 0) != 0)
       fail(w, element() + "fields N5-N8 (higher-order shells) are not supported; leave them blank");
   s.line = c.line;
+  s.file = file_ptr(b);
   s.thickness = -1;
   s.thickness_keyword = b.name == "ELEMENT_SHELL_THICKNESS";
   shells_.push_back(s);
@@ -182,6 +189,7 @@ void FemKeywords::section(const KeywordBlock& b, bool titled) {
     SectionCard s{};
     s.id = f.integer(0, 0);
     s.line = b.cards[c].line;
+    s.file = file_ptr(b);
     if (s.id <= 0) fail(w1, "field SECID must be a positive section id");
     const std::string sec = "section " + str(s.id) + ": ";
     if (shell_section_line(s.id) != 0) fail(w1, "section " + str(s.id) + " is defined twice");

@@ -28,6 +28,7 @@ struct NodeCard {
   int64_t nid;
   Vec3 x;
   int line;
+  const std::string* file;  // the deck or an included file (KeywordFamily::file_ptr)
 };
 
 // An *INITIAL_VELOCITY_NODE card.
@@ -35,6 +36,7 @@ struct VelocityCard {
   int64_t nid;
   Vec3 v, w;
   int line;
+  const std::string* file;
 };
 
 // A *PART or *PART_INERTIA entry.
@@ -73,6 +75,7 @@ class FemKeywords : public KeywordFamily {
 
   // The line of *SECTION_SHELL `secid`, or 0 if there is none.
   int shell_section_line(int64_t secid) const;
+  const std::string& shell_section_file(int64_t secid) const;
   // "*MAT_RIGID" or "*MAT_VISCOELASTIC" for a material read here, else "".
   std::string material_keyword(int64_t mid) const;
   // *SET_PART_LIST: set id -> sorted unique part ids.
@@ -92,6 +95,7 @@ class FemKeywords : public KeywordFamily {
     fem::ShellSectionParams params;
     std::array<double, 4> t;
     int line;
+    const std::string* file;
   };
   struct HourglassCard {
     int64_t id;
@@ -106,6 +110,7 @@ class FemKeywords : public KeywordFamily {
     int64_t eid, pid;
     std::array<int64_t, 4> n;  // n[3] == n[2]: a triangle
     int line;
+    const std::string* file;
     int32_t thickness;       // index into shell_thickness_, -1: the section's
     bool thickness_keyword;  // read from *ELEMENT_SHELL_THICKNESS
   };

@@ -48,7 +48,11 @@ class KeywordFamily {
     return false;
   }
 
-  Where at(const KeywordBlock& b, int line) const { return {file_, b.name, line}; }
+  // The file a block was read from (the deck, or a file it *INCLUDEs).
+  const std::string& file_of(const KeywordBlock& b) const { return b.file ? *b.file : file_; }
+  Where at(const KeywordBlock& b, int line) const { return {file_of(b), b.name, line}; }
+  // The same as a pointer that outlives the block (for compact records).
+  const std::string* file_ptr(const KeywordBlock& b) const { return b.file ? b.file : &file_; }
   [[noreturn]] void fail(const Where& w, const std::string& msg) const;
   // "expects n card(s), found m"; "unexpected extra card".
   void need_cards(const KeywordBlock& b, size_t n) const;

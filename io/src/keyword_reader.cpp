@@ -5,6 +5,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <istream>
 #include <limits>
 
@@ -111,9 +114,13 @@ std::string Where::prefix() const {
 namespace {
 
 // The keyword state machine shared by the streaming reader and split_keywords.
+// `include` (may be empty: *INCLUDE is then a block like any other) reads the
+// file a card of an *INCLUDE names, given the card.
 class Splitter {
  public:
-  explicit Splitter(KeywordSink& sink) : sink_(sink) {}
+  using Include = std::function<void(const Card& card)>;
+  Splitter(KeywordSink& sink, const std::string* file, Include include = {})
+      : sink_(sink), file_(file), include_(std::move(include)) {}
 
   // Returns false after *END.
   bool line(std::string_view line) {
@@ -128,9 +135,19 @@ class Splitter {
       std::transform(name.begin(), name.end(), name.begin(),
                      [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
       if (name == "END") return false;
+      if (include_ && name.rfind("INCLUDE_", 0) == 0)
+        throw Error(Status::InvalidInput, Where{*file_, name, line_no_}.prefix() +
+                                              "not supported (its files would be read without their "
+                                              "path, transformation or offsets); use *INCLUDE");
+      including_ = include_ && name == "INCLUDE";
+      if (including_) return true;  // its cards name files, read in its place
       open_ = true;
-      block_ = {name, line_no_, {}};
+      block_ = {name, line_no_, {}, file_};
       streamed_ = sink_.streams(name);
+      return true;
+    }
+    if (including_) {
+      if (!only_blanks(line)) include_({line_no_, trim(line)});
       return true;
     }
     if (!open_) return true;  // text before the first keyword
@@ -146,6 +163,7 @@ class Splitter {
   }
 
   void finish() {
+    including_ = false;
     if (!open_) return;
     pending_blank_ = 0;
     sink_.block(block_);
@@ -165,11 +183,14 @@ class Splitter {
   }
 
   KeywordSink& sink_;
+  const std::string* file_;
+  Include include_;
   KeywordBlock block_;
   int line_no_ = 0;
   int pending_blank_ = 0;
   bool open_ = false;
   bool streamed_ = false;
+  bool including_ = false;  // inside an *INCLUDE's cards
 };
 
 // Buffers every block (split_keywords).
@@ -212,17 +233,60 @@ bool bounded_line(std::istream& in, std::string& line, int line_no, const std::s
 
 }  // namespace
 
-void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file) {
-  Splitter split(sink);
+namespace {
+
+// Reads one file of a deck (the deck itself or an included one) into the
+// sink; `chain` holds the files that include it, outermost first.
+void read_file(std::istream& in, KeywordSink& sink, const std::string* file,
+               std::vector<std::string>& chain) {
+  namespace fs = std::filesystem;
+  auto include = [&](const Card& card) {
+    const Where here{*file, "INCLUDE", card.line};
+    if (static_cast<int>(chain.size()) >= kMaxIncludeDepth)
+      throw Error(Status::InvalidInput,
+                  here.prefix() + "includes nest deeper than " + std::to_string(kMaxIncludeDepth) + " files");
+    fs::path path(card.text);
+    if (path.is_relative()) path = fs::path(*file).parent_path() / path;
+    std::error_code ec;
+    const std::string key = fs::weakly_canonical(path, ec).string();
+    for (const std::string& outer : chain)
+      if (outer == key) {
+        std::string loop;
+        for (const std::string& f : chain) loop += f + " -> ";
+        throw Error(Status::InvalidInput,
+                    here.prefix() + "'" + card.text + "' includes itself (" + loop + key + ")");
+      }
+    // Only a regular file: a FIFO or a device (/dev/stdin) could block forever.
+    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+      throw Error(Status::InvalidInput, here.prefix() + "'" + card.text + "' is not a regular file");
+    std::ifstream included(path, std::ios::binary);
+    if (!included)
+      throw Error(Status::IoError, here.prefix() + "cannot open '" + card.text + "' (looked for " +
+                                       path.string() + ", relative to the including file)");
+    chain.push_back(key);
+    read_file(included, sink, sink.keep_file_name(path.lexically_normal().string()), chain);
+    if (included.bad()) throw Error(Status::IoError, path.string() + ": read error");
+    chain.pop_back();
+  };
+  Splitter split(sink, file, include);
   std::string line;
-  for (int line_no = 1; bounded_line(in, line, line_no, file); ++line_no)
+  for (int line_no = 1; bounded_line(in, line, line_no, *file); ++line_no)
     if (!split.line(line)) return;
   split.finish();
 }
 
+}  // namespace
+
+void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file) {
+  const std::string* name = sink.keep_file_name(file);
+  std::error_code ec;
+  std::vector<std::string> chain = {std::filesystem::weakly_canonical(file, ec).string()};
+  read_file(in, sink, name, chain);
+}
+
 std::vector<KeywordBlock> split_keywords(std::string_view text) {
   Collect collect;
-  Splitter split(collect);
+  Splitter split(collect, nullptr);
   size_t pos = 0;
   while (pos < text.size()) {
     size_t eol = text.find('\n', pos);

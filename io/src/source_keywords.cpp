@@ -36,9 +36,9 @@ bool SourceKeywords::read(const KeywordBlock& b) {
 }
 
 void SourceKeywords::injection(const KeywordBlock& b, size_t first) {
-  auto at = [&](size_t c) { return Where{file_, b.name, b.cards[c].line}; };
+  auto at = [&](size_t c) { return Where{file_of(b), b.name, b.cards[c].line}; };
   if (b.cards.size() < first + 2)
-    fail(Where{file_, b.name, b.line},
+    fail(Where{file_of(b), b.name, b.line},
          "expects card 1 (PID, SID, XC, YC, ZC, XL, YL, CID) and card 2 "
          "(RMASS, RMIN, RMAX, VX, VY, VZ, TBEG, TEND)");
   if (b.cards.size() > first + 3) fail(at(first + 3), "unexpected extra card (one injection per keyword)");
@@ -83,10 +83,10 @@ void SourceKeywords::injection(const KeywordBlock& b, size_t first) {
 
 void SourceKeywords::region(const KeywordBlock& b, size_t first) {
   if (b.cards.size() < first + 1)
-    fail(Where{file_, b.name, b.line}, "expects card 1 (ID, TYPE, XM, YM, ZM, TBIRTH, TDEATH, NFREQ)");
-  const Where w{file_, b.name, b.cards[first].line};
+    fail(Where{file_of(b), b.name, b.line}, "expects card 1 (ID, TYPE, XM, YM, ZM, TBIRTH, TDEATH, NFREQ)");
+  const Where w{file_of(b), b.name, b.cards[first].line};
   if (b.cards.size() > first + 1)
-    fail(Where{file_, b.name, b.cards[first + 1].line}, "unexpected extra card");
+    fail(Where{file_of(b), b.name, b.cards[first + 1].line}, "unexpected extra card");
   const CardFields f(b.cards[first], kRegion, w);
   RegionCard rc;
   rc.where = w;
@@ -104,8 +104,8 @@ void SourceKeywords::region(const KeywordBlock& b, size_t first) {
 
 void SourceKeywords::box(const KeywordBlock& b, size_t first) {
   if (b.cards.size() < first + 1)
-    fail(Where{file_, b.name, b.line}, "expects card 1 (BOXID, XMN, XMX, YMN, YMX, ZMN, ZMX)");
-  const Where w{file_, b.name, b.cards[first].line};
+    fail(Where{file_of(b), b.name, b.line}, "expects card 1 (BOXID, XMN, XMX, YMN, YMX, ZMN, ZMX)");
+  const Where w{file_of(b), b.name, b.cards[first].line};
   const CardFields f(b.cards[first], kBox, w);
   const int64_t id = f.integer(0, 0);
   if (id <= 0) fail(w, "field BOXID must be a positive id");

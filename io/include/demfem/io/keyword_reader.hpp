@@ -4,6 +4,7 @@
 // fixed-width (the widths are the keyword's) or comma-separated when the card
 // holds a comma (free format).
 #include <cstdint>
+#include <deque>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -22,6 +23,9 @@ struct KeywordBlock {
   std::string name;  // upper case, without the '*'
   int line = 0;
   std::vector<Card> cards;
+  // The file it was read from (a deck or one it *INCLUDEs), kept by the
+  // sink; nullptr: the text given to split_keywords.
+  const std::string* file = nullptr;
 };
 
 // Where an error is: file, line and keyword, as the message prefix.
@@ -42,13 +46,31 @@ class KeywordSink {
   virtual bool streams(const std::string& keyword) const = 0;
   virtual void card(const KeywordBlock& block, const Card& card) = 0;
   virtual void block(const KeywordBlock& block) = 0;
+  // The name of a file read into the sink, kept as long as the sink lives
+  // (the blocks and what is built from them point to it).
+  const std::string* keep_file_name(std::string name) {
+    files_.push_back(std::move(name));
+    return &files_.back();
+  }
+
+ private:
+  std::deque<std::string> files_;
 };
 
 // Reads a deck line by line; stops at *END. Blank lines inside a keyword are
 // blank cards (their fields take the defaults); blank lines before the next
 // keyword are spacing and dropped. A line over kMaxLineLength characters or
 // a NUL byte is refused (`file` names it in the message).
+//
+// *INCLUDE, card FILENAME (one file per card): the file's keywords are read
+// there, as if they stood in its place; a relative name is taken from the
+// directory of the file that includes it. Includes nest up to
+// kMaxIncludeDepth; a file that includes itself, directly or not, or one
+// that cannot be opened is refused naming the *INCLUDE's file and line. An
+// *END ends the file it is in. Errors inside an included file name that
+// file and its own line (KeywordBlock::file).
 inline constexpr size_t kMaxLineLength = 65536;
+inline constexpr int kMaxIncludeDepth = 16;
 void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file = {});
 
 // The same for text in memory, every block buffered.
