@@ -13,6 +13,8 @@ add_library(demfem_core
   src/bonds.cpp
   src/spatial_sort.cpp
   src/measure.cpp
+  src/packing.cpp
+  src/radius_growth.cpp
 )
 add_library(demfem::core ALIAS demfem_core)
 target_include_directories(demfem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,10 +9,12 @@ add_library(demfem_io
   src/coupling_keywords.cpp
   src/source_keywords.cpp
   src/bond_keywords.cpp
+  src/lab_keywords.cpp
   src/glstat.cpp
   src/rbforc.cpp
   src/rcforc.cpp
   src/measure_csv.cpp
+  src/specimen.cpp
   src/states_h5.cpp
   src/summary.cpp
   src/run_case.cpp

@@ -7,6 +7,7 @@ add_library(demfem_world
   src/energy.cpp
   src/host_surfaces.cpp
   src/servo.cpp
+  src/preparation.cpp
 )
 add_library(demfem::world ALIAS demfem_world)
 target_include_directories(demfem_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -16,6 +16,7 @@
 #include "demfem/io/keyword_reader.hpp"
 #include "fem_keywords.hpp"
 #include "keyword_family.hpp"
+#include "lab_keywords.hpp"
 #include "run_keywords.hpp"
 #include "source_keywords.hpp"
 
@@ -155,7 +156,8 @@ class DeckBuilder : public KeywordSink {
         fem_(file),
         couplings_(file),
         sources_(file),
-        bonds_(file) {}
+        bonds_(file),
+        lab_(file) {}
 
   world::WorldModel build(std::istream& in) {
     read_keywords(in, *this, file_);
@@ -176,8 +178,8 @@ class DeckBuilder : public KeywordSink {
   void block(const KeywordBlock& b) override {
     if (FemKeywords::streams(b.name)) return fem_.end_streamed(b);  // the end of the streamed cards
     if (streams(b.name)) return;
-    for (KeywordFamily* family :
-         std::initializer_list<KeywordFamily*>{&shared_, &run_, &de_, &fem_, &couplings_, &sources_, &bonds_})
+    for (KeywordFamily* family : std::initializer_list<KeywordFamily*>{
+             &shared_, &run_, &de_, &fem_, &couplings_, &sources_, &bonds_, &lab_})
       if (family->read(b)) return;
     unknown_.push_back("*" + b.name + " (line " + std::to_string(b.line) + ")");
   }
@@ -240,6 +242,8 @@ class DeckBuilder : public KeywordSink {
     std::vector<std::pair<int64_t, uint32_t>> index_of;  // (node id, sphere index), sorted by id
     de_.build({nodes, shell_parts, shared_.node_sets_}, deck_.spheres, index_of);
     run_.build();
+    // Generated spheres are numbered above every *NODE (sorted: index_of stays sorted).
+    const int64_t after_generated = lab_.build(deck_, nodes.empty() ? 1 : nodes.back().nid + 1, index_of);
     // The FE structures, and the initial velocities of spheres and FE nodes.
     const DeckView view{nodes,
                         index_of,
@@ -263,6 +267,7 @@ class DeckBuilder : public KeywordSink {
     deck_.servos = couplings_.build_servos(couplings);
     // Injected spheres are numbered above every *NODE.
     for (const NodeCard& nc : nodes) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
+    model.first_injected_id = std::max(model.first_injected_id, after_generated);
     sources_.build(model);
     bonds_.build(model, BondSets{shared_.node_sets_, fem_.part_sets(), fem_.shell_sets()}, deck_.fem);
     run_.require_end_time();
@@ -284,6 +289,7 @@ class DeckBuilder : public KeywordSink {
   CouplingKeywords couplings_;  // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
   SourceKeywords sources_;      // injections and the active region, resolved into deck_.dem
   BondKeywords bonds_;          // *DEFINE_DE_BOND / _HBOND, resolved into deck_.dem.bonds
+  LabKeywords lab_;             // *DEMFEM_GENERATE, *DEMFEM_RADIUS_EXPANSION
 };
 
 }  // namespace

@@ -162,6 +162,30 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
       write_outputs(everything.except(last));
     else if (sim->state_finite())
       write_outputs(everything);
+    // A preparation run leaves its specimen, if it reached its target.
+    if (sum.status == "ok" && world->has_expansion()) {
+      const world::RadiusExpansion& ex = world->expansion();
+      const bool fraction = ex.mode == world::RadiusExpansion::Target::SolidFraction;
+      if (world->expansion_reached_time() < 0.0) {
+        sum.status = "error";
+        sum.code = Status::InvalidInput;
+        char msg[320];
+        std::snprintf(
+            msg, sizeof msg,
+            "*DEMFEM_RADIUS_EXPANSION: region %lld reached %s %.6g of TARGET %.6g by ENDTIM %.6g: raise "
+            "ENDTIM or RATE (no specimen.k written)",
+            static_cast<long long>(ex.region_id), fraction ? "solid fraction" : "mean stress",
+            world->expansion_value(), ex.target, world->end_time());
+        sum.message = msg;
+      } else {
+        write_specimen(*world, opt.out_dir + "/specimen.k");
+        if (opt.log)
+          std::fprintf(opt.log,
+                       "demfem: radius expansion reached %s %.6g at t = %.6g; specimen in %s/specimen.k\n",
+                       fraction ? "solid fraction" : "mean stress", world->expansion_value(),
+                       world->expansion_reached_time(), opt.out_dir.c_str());
+      }
+    }
     files->close();
   } catch (const Error& e) {
     sum.status = "error";

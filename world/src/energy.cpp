@@ -17,7 +17,7 @@ EnergyBalance World::energy_balance() const {
   b.capillary = de.capillary;
   b.damping = sim_->bonds().stats().released_energy;
   b.initial = initial_energy_;
-  b.external = dw.body + dw.injected - dw.removed + dw.host;
+  b.external = dw.body + dw.injected - dw.removed + dw.host + dw.growth;
   if (fem_) {
     const fem::FemEnergies fe = fem_->energies();
     b.kinetic += fe.kinetic;

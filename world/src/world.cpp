@@ -50,6 +50,7 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     region_clocks_.push_back(c);
   }
   measure_any_step_ = m.measure_any_step;
+  expansion_ = m.expansion;
   const double dtinit = m.time.dtinit;
   // Spheres to come (from a source) limit the step as those there do.
   const bool spheres = m.spheres.size() > 0 || !m.dem.injections.empty();
@@ -129,6 +130,7 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     check_initial_surface_overlaps(c);
   }
   add_host_forces();
+  if (has_expansion()) start_expansion();
   initial_energy_ = energy_balance().total();
   peak_given_ = std::abs(initial_energy_);
 }
@@ -256,6 +258,8 @@ Status World::step(bool energy) {
 
 Status World::step_once(bool energy) {
   if (!servos_.empty()) drive_servos();  // from the contact forces of now
+  if (growing_)
+    if (const Status s = grow(); s != Status::Ok) return s;
   // The energy guard looks at least every kEnergyCheckSteps steps (summing
   // the energies changes no force: the steps stay the same bits).
   energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;
@@ -272,6 +276,7 @@ Status World::step_once(bool energy) {
     if (s != Status::Ok) return fail(s, c.last_error());
   }
   add_host_forces();
+  if (growing_) check_expansion();
   return energy ? check_energy() : Status::Ok;
 }
 

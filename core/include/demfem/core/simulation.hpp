@@ -17,6 +17,7 @@
 #include "demfem/core/bonds.hpp"
 #include "demfem/core/forces.hpp"
 #include "demfem/core/injector.hpp"
+#include "demfem/core/measure.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/neighbour_list.hpp"
 #include "demfem/core/particles.hpp"
@@ -42,6 +43,10 @@ struct DeWork {
   double injected = 0.0;
   double removed = 0.0;
   double host = 0.0;
+  // What growing the radii did (grow_radii): the contacts' normal forces
+  // times the overlaps the growth added, and the kinetic energy the added
+  // mass carries at the velocities it was given.
+  double growth = 0.0;
 };
 
 // The contact forces of one step, kept when asked: what a measurement
@@ -91,6 +96,15 @@ class Simulation {
   void set_angular_velocity(size_t i, const Vec3& w);
   void set_position(size_t i, const Vec3& x) { p_.x[i] = x; }
   Status refresh();
+  // Radius expansion (specimen preparation, *DEMFEM_RADIUS_EXPANSION): every
+  // radius times `factor` (in (0.5, 2); below 1 shrinks), mass and inertia with it at the same
+  // density, velocities kept. Between steps, with the contact forces of now
+  // kept (contact_forces_current(); `surface` the contacts with FE
+  // surfaces): their work through the added overlaps goes to work().growth.
+  // The lists stay valid: the growth counts as displacement toward the
+  // Verlet skin. The time step is not changed: the stable step grows with
+  // the radius under both laws, so the step of the smaller spheres holds.
+  Status grow_radii(double factor, const std::vector<PointContact>& surface);
   // Integrate the spheres' rotation even when the DEM's own laws do not turn
   // them (a coupling with friction or rolling resistance does).
   void require_rotations() { rotations_ = true; }

@@ -92,6 +92,9 @@ class DeSurfaceCoupling {
   // A host that places surface nodes itself (not by x += dt v) tells the
   // search how far they went, so the early search still sees them.
   void note_surface_motion(double distance) { moved_nodes_ += distance; }
+  // The same for the spheres' surfaces when their radii grew (by at most
+  // `distance`).
+  void note_sphere_growth(double distance) { moved_spheres_ += distance; }
 
   // The margin the spheres' boxes are inflated by (a Verlet skin).
   double margin() const { return margin_; }

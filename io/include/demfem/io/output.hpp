@@ -138,6 +138,13 @@ class OutputFiles {
   std::vector<std::unique_ptr<MeasureWriter>> measures_;  // [measure regions]
 };
 
+// specimen.k: the spheres of the world now as *NODE,
+// *ELEMENT_DISCRETE_SPHERE_VOLUME (radius; MASS and INERTIA 0, so the masses
+// follow the including deck's density) and *INITIAL_VELOCITY_NODE (v(t),
+// w(t)), in 17 digits; written to a temporary file and renamed. Throws
+// Error(IoError).
+void write_specimen(const world::World& world, const std::string& path);
+
 struct Summary {
   std::string status = "ok";
   Status code = Status::Ok;  // of an error (not written: status and message say it)

@@ -150,6 +150,16 @@ class World {
   // Region k's measurement, the contacts with FE surfaces included.
   Measurement measure(const MeasureRegion& region) const;
 
+  // The radius expansion (*DEMFEM_RADIUS_EXPANSION): whether the model has
+  // one, whether it still grows, when it reached its target (-1: not yet),
+  // and the region's value at its last check.
+  bool has_expansion() const { return expansion_.region_id != 0; }
+  const RadiusExpansion& expansion() const { return expansion_; }
+  // Still growing toward the target (a held stress no longer counts).
+  bool expanding() const { return growing_ && expansion_reached_ < 0.0; }
+  double expansion_reached_time() const { return expansion_reached_; }
+  double expansion_value() const { return expansion_value_; }
+
   // Whether the end time, or the end cycle (ENDCYC), is reached.
   bool finished() const {
     return time() >= end_time() - 1e-9 * dt() ||
@@ -241,6 +251,14 @@ class World {
   void drive_servos();
   void add_servo_motions(fem::Model& fm);
   std::vector<MeasureRegion> regions_;
+  RadiusExpansion expansion_;
+  size_t expansion_region_ = 0;  // index into regions_
+  bool growing_ = false;
+  double expansion_reached_ = -1.0, expansion_value_ = 0.0;
+  double growth_error_ = 1.0;  // a held stress: the relative error of the last check, in [-1, 1]
+  void start_expansion();
+  Status grow();           // before a step
+  void check_expansion();  // after a step
   std::vector<Clock> region_clocks_;
   bool measure_any_step_ = false;
   // Whether the step after this one ends on a region's output (or the run's end).

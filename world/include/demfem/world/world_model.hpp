@@ -14,6 +14,7 @@
 #include "demfem/core/particles.hpp"
 #include "demfem/coupling/definition.hpp"
 #include "demfem/fem/model.hpp"
+#include "demfem/world/preparation.hpp"
 #include "demfem/world/servo.hpp"
 
 namespace demfem::world {
@@ -55,6 +56,8 @@ struct WorldModel {
   TimeControl time;       // *CONTROL_TERMINATION, *CONTROL_TIMESTEP
   OutputSchedule output;  // *DATABASE_GLSTAT, *DATABASE_BINARY_D3PLOT
   Loading loading;        // *DEFINE_CURVE, *LOAD_BODY_X/Y/Z: for the DEM and the FE parts
+  // *DEMFEM_RADIUS_EXPANSION (none: expansion.region_id 0).
+  RadiusExpansion expansion;
   // *DEMFEM_SERVO: rigid parts driven to a contact force.
   std::vector<ServoDefinition> servos;
   // *DEMFEM_MEASURE_REGION: measured at their intervals (measure_ID.csv).

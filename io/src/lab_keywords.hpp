@@ -1,0 +1,44 @@
+#pragma once
+// The soil laboratory's preparation keywords: *DEMFEM_GENERATE (spheres
+// placed at random in a region) and *DEMFEM_RADIUS_EXPANSION (grown to a
+// solid fraction or a stress). Read as they come, resolved once the parts,
+// materials, measurement regions and nodes of the whole deck are known.
+// The fields are in docs/keywords.md.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "demfem/core/packing.hpp"
+#include "demfem/world/world_model.hpp"
+#include "keyword_family.hpp"
+
+namespace demfem::io {
+
+class LabKeywords : public KeywordFamily {
+ public:
+  explicit LabKeywords(std::string file) : KeywordFamily(std::move(file)) {}
+  bool read(const KeywordBlock& b) override;
+
+  // Appends the generated spheres to model.spheres (ids from first_id on)
+  // and to index_of (node id, sphere index), sets model.expansion; returns
+  // the id after the last generated one. Throws demfem::Error naming file,
+  // line, keyword and field.
+  int64_t build(world::WorldModel& model, int64_t first_id,
+                std::vector<std::pair<int64_t, uint32_t>>& index_of) const;
+
+ private:
+  struct GenerateCard {
+    SphereGeneration g;
+    int64_t pid = 0, rid = 0;
+    Where where;
+  };
+  void generate(const KeywordBlock& b);
+  void expansion(const KeywordBlock& b);
+
+  std::vector<GenerateCard> generations_;
+  world::RadiusExpansion expansion_;
+  Where expansion_where_;
+};
+
+}  // namespace demfem::io
