@@ -11,7 +11,10 @@ OutputFiles::OutputFiles(const world::World& world, const std::string& dir) {
   glstat_ = std::make_unique<GlstatWriter>(dir + "/glstat.csv");
   states_ = std::make_unique<StatesWriter>(dir);
   const fem::Structure* fe = world.fem();
-  if (fe && !fe->rigid_bodies().empty()) rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv");
+  if (fe && !fe->rigid_bodies().empty()) {
+    rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv");
+    rbdout_ = std::make_unique<RbdoutWriter>(dir + "/rbdout.csv");
+  }
   if (!world.couplings().empty()) rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
   for (const MeasureRegion& r : world.measure_regions())
     measures_.push_back(std::make_unique<MeasureWriter>(dir + "/measure_" + std::to_string(r.id) + ".csv"));
@@ -24,6 +27,7 @@ void OutputFiles::write(const world::World& world, const world::OutputsDue& what
   if (what.glstat) {
     glstat_->write(world);
     if (rbforc_) rbforc_->write(*fe);
+    if (rbdout_) rbdout_->write(*fe);
     if (rcforc_) rcforc_->write(world.time(), world.couplings());
   }
   if (what.states) states_->write(world.dem(), fe);

@@ -78,6 +78,20 @@ TEST_F(RunCaseFem, RigidBoxFallsAsAFreeBodyAndReportsItsResultant) {
     EXPECT_EQ(f[1], "1");
     for (size_t c = 2; c < 8; ++c) EXPECT_EQ(std::stod(f[c]), 0.0) << row;
   }
+  // rbdout.csv: the centre of mass on the projectile's path; the velocity
+  // is the leapfrog one, half a step before t (DTINIT 1e-4).
+  const std::vector<std::string> rd = split(slurp(dir / "rbdout.csv"), '\n');
+  ASSERT_EQ(rd.size(), rb.size());
+  EXPECT_EQ(rd[0], "time,pid,x,y,z,vx,vy,vz,wx,wy,wz");
+  {
+    const std::vector<std::string> f = split(rd.back(), ',');
+    ASSERT_EQ(f.size(), 11u);
+    const double tl = std::stod(f[0]);
+    EXPECT_NEAR(std::stod(f[2]), 0.1 + 0.5 * tl, 1e-9);
+    EXPECT_NEAR(std::stod(f[4]), 0.6 - 0.5 * 9.81 * tl * tl, 1e-9);
+    EXPECT_NEAR(std::stod(f[5]), 0.5, 1e-9);
+    EXPECT_NEAR(std::stod(f[7]), -9.81 * (tl - 0.5e-4), 1e-9);
+  }
   // The energy balance: kinetic - external work = the initial kinetic energy.
   const std::vector<std::string> g = split(slurp(dir / "glstat.csv"), '\n');
   const std::vector<double> ke = column(g, "fe_kinetic_energy"), ext = column(g, "fe_external_work");

@@ -52,6 +52,22 @@ class RbforcWriter {
   std::string path_;
 };
 
+// rbdout.csv: time,pid,x,y,z,vx,vy,vz,wx,wy,wz, a row per rigid part per
+// output (LS-DYNA's RBDOUT): the centre of mass, its velocity and the
+// angular velocity (the leapfrog values, half a step before t).
+class RbdoutWriter {
+ public:
+  explicit RbdoutWriter(const std::string& path);  // throws Error(IoError)
+  ~RbdoutWriter();
+  RbdoutWriter(const RbdoutWriter&) = delete;
+  RbdoutWriter& operator=(const RbdoutWriter&) = delete;
+  void write(const fem::Structure& fem);
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
 // rcforc.csv: time,surface,fx,fy,fz, a row per surface part of each
 // DE-to-surface coupling per output: the resultant of the contact forces the
 // spheres put on the part (`surface` is the part id).
@@ -115,7 +131,7 @@ class StatesWriter {
 };
 
 // The result files of a run in one directory: glstat.csv, states.h5 +
-// states.xdmf, and with rigid parts rbforc.csv, with couplings rcforc.csv,
+// states.xdmf, and with rigid parts rbforc.csv and rbdout.csv, with couplings rcforc.csv,
 // with measurement regions measure_ID.csv (a row where the contact forces
 // of the step were kept: not after a step that failed).
 // Written from a World; they hold no state of the run, only open files.
@@ -134,6 +150,7 @@ class OutputFiles {
   std::unique_ptr<GlstatWriter> glstat_;
   std::unique_ptr<StatesWriter> states_;
   std::unique_ptr<RbforcWriter> rbforc_;
+  std::unique_ptr<RbdoutWriter> rbdout_;
   std::unique_ptr<RcforcWriter> rcforc_;
   std::vector<std::unique_ptr<MeasureWriter>> measures_;  // [measure regions]
 };
