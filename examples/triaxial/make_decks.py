@@ -1,0 +1,249 @@
+#!/usr/bin/env python3
+"""Writes the triaxial example's decks (free-format LS-DYNA keywords).
+
+A cylindrical specimen, height twice its diameter, is prepared in a rigid
+mould and then tested inside a latex membrane:
+
+  prep_NAME.k  the mould (a rigid cylinder and two rigid platens, fixed),
+               spheres generated loose in it (*DEMFEM_GENERATE) and grown
+               frictionless (dense) to a mean stress (*DEMFEM_RADIUS_EXPANSION);
+               writes prep_NAME.out/specimen.k
+  tri_NAME_P.k the test at cell pressure P kPa: the specimen (*INCLUDE), the
+               membrane (ELFORM 9) tied to the platens by shared nodes and
+               carrying the cell pressure as a follower *LOAD_SEGMENT_SET, the
+               bottom platen fixed, the top platen servo-controlled
+               (*DEMFEM_SERVO): stage 1 holds the axial stress at P
+               (isotropic consolidation), stage 2 drives the platen down at
+               VMAX (the target steps far beyond reach, so the servo runs at
+               its speed limit: strain control) to the final axial strain.
+
+Grains, membrane and platens have their own friction (the couplings' FRICS).
+Output regions: 1 the central third of the specimen (its stress and fabric).
+
+Run: python3 make_decks.py           (the full decks and the small variant)
+"""
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# Part and id plan: spheres part 1 (node ids from 100001 on, generated);
+# FE parts 10 bottom platen, 11 top platen, 12 membrane (or 13 mould).
+GRAINS, BOTTOM, TOP, MEMBRANE, MOULD = 1, 10, 11, 12, 13
+
+
+class Case:
+    def __init__(self, name, diameter, r_min, r_max, n_spheres, n_theta, n_z, pressures,
+                 prep_end, consolidation, strain, strain_rate, mass_scale):
+        self.name = name
+        self.D = diameter
+        self.R = diameter / 2
+        self.H = 2 * diameter
+        self.r_min, self.r_max = r_min, r_max
+        self.n = n_spheres
+        self.nt, self.nz = n_theta, n_z
+        self.pressures = pressures  # kPa
+        self.prep_end = prep_end
+        self.consolidation = consolidation  # s: ramp and hold of the cell pressure
+        self.strain = strain
+        self.strain_rate = strain_rate
+        self.mass_scale = mass_scale  # density scaling (quasi-static)
+
+
+SMALL = Case("small", 8e-3, 0.40e-3, 0.50e-3, 900, 16, 24, [100], 0.3, 0.2, 0.02, 1.0, 100.0)
+FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 48, 64, [50, 100, 200], 1.2, 0.25, 0.20, 1.0, 100.0)
+
+GRAIN_E, GRAIN_NU, GRAIN_RHO, GRAIN_FRIC, GRAIN_COR = 5e8, 0.25, 2650.0, 0.5, 0.5
+MEMBRANE_E, MEMBRANE_NU, MEMBRANE_T = 1.4e6, 0.49, 0.2e-3
+PLATEN_T = 1e-3
+MEMBRANE_FRIC, PLATEN_FRIC = 0.0, 0.3
+
+
+def header(title, end, glstat, d3plot):
+    return ["*KEYWORD", "*TITLE", title,
+            "*CONTROL_TERMINATION", "$   ENDTIM", f"{end:.9g}",
+            "*DATABASE_GLSTAT", f"{glstat:.9g}", "*DATABASE_BINARY_D3PLOT", f"{d3plot:.9g}"]
+
+
+def grains(c, fric):
+    rho = GRAIN_RHO * c.mass_scale
+    return ["*CONTROL_DISCRETE_ELEMENT", "$    NDAMP     TDAMP      FRIC", f"0.0,0.0,{fric}",
+            "*DEMFEM_DE_MODEL", "$    MODEL       COR", f"1,{GRAIN_COR}",
+            "*MAT_ELASTIC", "$      MID        RO         E        PR", f"1,{rho},{GRAIN_E},{GRAIN_NU}",
+            "*PART", "grains", f"{GRAINS},0,1"]
+
+
+def rigid_part(pid, mid, secid, title, fixed):
+    con = "1,7,7" if fixed else "1,4,7"  # fixed; or free along z only
+    return [f"*MAT_RIGID", f"{mid},7850.0,2.0e11,0.3", con,
+            "*SECTION_SHELL", f"{secid},2", f"{PLATEN_T}",
+            "*PART", title, f"{pid},{secid},{mid}"]
+
+
+class Mesh:
+    def __init__(self):
+        self.nodes, self.shells = [], []
+        self.next_node, self.next_shell = 1, 1
+
+    def node(self, x, y, z):
+        k = self.next_node
+        self.nodes.append(f"{k},{x:.12g},{y:.12g},{z:.12g}")
+        self.next_node += 1
+        return k
+
+    def shell(self, pid, n):
+        k = self.next_shell
+        self.shells.append(f"{k},{pid}," + ",".join(str(a) for a in n))
+        self.next_shell += 1
+        return k
+
+
+def ring(mesh, c, radius, z, faces_at=True):
+    """nt nodes on a circle; with `faces_at` the polygon's flat faces, not its
+    corners, lie at `radius` (so nothing round inside it pokes through)."""
+    rc = radius / math.cos(math.pi / c.nt) if faces_at else radius
+    return [mesh.node(rc * math.cos(2 * math.pi * k / c.nt), rc * math.sin(2 * math.pi * k / c.nt), z)
+            for k in range(c.nt)]
+
+
+def disc(mesh, c, pid, z, outer, up):
+    """A platen: a centre node and rings out to the nodes `outer`; normals +z if `up`."""
+    rings = max(2, c.nt // 8)
+    centre = mesh.node(0.0, 0.0, z)
+    layers = [ring(mesh, c, c.R * (i + 1) / rings, z, False) for i in range(rings - 1)] + [outer]
+    def face(n):
+        return n if up else list(reversed(n))
+    for k in range(c.nt):
+        k1 = (k + 1) % c.nt
+        a = face([centre, layers[0][k], layers[0][k1]])
+        mesh.shell(pid, a + [a[2]])
+        for i in range(rings - 1):
+            mesh.shell(pid, face([layers[i][k], layers[i + 1][k], layers[i + 1][k1], layers[i][k1]]))
+
+
+def tube(mesh, c, pid, radius, rings_):
+    """Quads between consecutive node rings, normals outward."""
+    for j in range(len(rings_) - 1):
+        for k in range(c.nt):
+            k1 = (k + 1) % c.nt
+            mesh.shell(pid, [rings_[j][k], rings_[j][k1], rings_[j + 1][k1], rings_[j + 1][k]])
+
+
+def coupling(surfid, frics, title):
+    return ["*DEFINE_DE_TO_SURFACE_COUPLING_TITLE", title,
+            "$    DESID    SURFID    DESTYP   SURFTYP", f"{GRAINS},{surfid},3,1",
+            "$    FRICS     FRICD      DAMP     BSORT", f"{frics},0.0,0.3,20",
+            "$      SFP       SFT", "1.0,1.0"]
+
+
+def region(c):
+    """Region 1: the central third of the height, 0.8 of the radius (the
+    fabric and stress inside); region 2: the whole specimen, whose
+    Love-Weber stress is the mean of the tractions on it (membrane and
+    platens) by each sphere's equilibrium."""
+    return ["*DEMFEM_MEASURE_REGION", "$       ID      TYPE        DT", "1,2,0",
+            f"0,0,{c.H / 3:.9g},0,0,{2 * c.H / 3:.9g},{0.8 * c.R:.9g}",
+            "*DEMFEM_MEASURE_REGION", "2,2,0", f"0,0,0,0,0,{c.H:.9g},{c.R:.9g}"]
+
+
+def write(path, lines):
+    with open(path, "w") as f:
+        f.write("\n".join(lines + ["*END"]) + "\n")
+
+
+def prep_deck(c):
+    mesh = Mesh()
+    # Platens' contact faces at z = 0 and z = H (mid-planes half a thickness out).
+    bottom_ring = ring(mesh, c, c.R, -PLATEN_T / 2)
+    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, True)
+    top_ring = ring(mesh, c, c.R, c.H + PLATEN_T / 2)
+    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, False)
+    rm = c.R + PLATEN_T / 2  # the mould's inner face at R
+    rings_ = [ring(mesh, c, rm, -PLATEN_T + (c.H + 2 * PLATEN_T) * j / c.nz) for j in range(c.nz + 1)]
+    tube(mesh, c, MOULD, rm, rings_)
+    # Generated at 0.78 of the final radii (a solid fraction near 0.3), grown dense.
+    s0 = 0.78
+    p_prep = 0.5 * min(c.pressures) * 1e3
+    steps_rate = 4.0  # per second: a relative growth of 3e-5 a step
+    lines = header(f"triaxial {c.name}: specimen preparation", c.prep_end, c.prep_end / 20, c.prep_end / 4)
+    lines += grains(c, 0.0)  # frictionless growth: a dense specimen
+    lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
+    lines += rigid_part(TOP, 11, 11, "top platen", True)
+    lines += rigid_part(MOULD, 13, 13, "mould", True)
+    lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
+    for pid, title in ((BOTTOM, "grains-bottom"), (TOP, "grains-top"), (MOULD, "grains-mould")):
+        lines += coupling(pid, 0.0, title)
+    lines += region(c)
+    lines += ["*DEMFEM_GENERATE", "$      PID         N      RMIN      RMAX      SEED       RID",
+              f"{GRAINS},{c.n},{s0 * c.r_min:.9g},{s0 * c.r_max:.9g},1,2",
+              "*DEMFEM_RADIUS_EXPANSION", "$      RID      MODE    TARGET      RATE",
+              f"2,2,{p_prep:.9g},{steps_rate}"]
+    write(os.path.join(HERE, f"prep_{c.name}.k"), lines)
+
+
+def test_deck(c, kpa):
+    p = kpa * 1e3
+    area = math.pi * c.R ** 2
+    mesh = Mesh()
+    bottom_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, -PLATEN_T / 2)
+    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, True)
+    top_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, c.H + PLATEN_T / 2)
+    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, False)
+    # The membrane from ring to ring, its inner face at R, its end rings the platens' own nodes.
+    rm = c.R + MEMBRANE_T / 2
+    middle = [ring(mesh, c, rm, -PLATEN_T / 2 + (c.H + PLATEN_T) * j / c.nz) for j in range(1, c.nz)]
+    membrane_start = mesh.next_shell
+    tube(mesh, c, MEMBRANE, rm, [bottom_ring] + middle + [top_ring])
+    membrane_shells = mesh.shells[membrane_start - 1:]
+    t_cons = c.consolidation
+    t_shear = c.strain / c.strain_rate
+    end = t_cons + t_shear
+    vmax = c.strain_rate * c.H
+    # Stage 1: the servo target and the cell pressure ramp over half the
+    # consolidation and hold; stage 2: the target steps out of reach.
+    ramp = 0.5 * t_cons
+    lines = header(f"triaxial {c.name}: cell pressure {kpa} kPa", end, end / 200, end / 10)
+    lines += grains(c, GRAIN_FRIC)
+    lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
+    lines += rigid_part(TOP, 11, 11, "top platen (servo)", False)
+    lines += ["*MAT_ELASTIC", "$      MID        RO         E        PR",
+              f"12,{1000.0 * c.mass_scale},{MEMBRANE_E},{MEMBRANE_NU}",
+              "*SECTION_SHELL", "12,9", f"{MEMBRANE_T}",
+              "*PART", "membrane", f"{MEMBRANE},12,12"]
+    lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
+    # The membrane's own waves (it carries no damping of its own) damped by
+    # mass-proportional damping of the FE nodes, D = 20 / t_consolidation:
+    # the platens are fixed or servo-driven, so it acts on the membrane alone.
+    lines += ["*DAMPING_GLOBAL", "$     LCID    VALDMP", f"0,{20.0 / t_cons:.6g}"]
+    # The cell pressure on the membrane (normals outward: a positive pressure pushes in).
+    lines += ["*SET_SEGMENT", "1"]
+    for s in membrane_shells:
+        n = s.split(",")[2:]
+        lines.append(",".join(n))
+    lines += ["*DEFINE_CURVE", "1", f"0,0", f"{ramp:.9g},1", f"{10 * end:.9g},1",
+              "*LOAD_SEGMENT_SET", "$     SSID      LCID        SF", f"1,1,{p:.9g}"]
+    # The servo on the top platen: the spheres push it up (+z), the target
+    # follows the pressure to t_cons, then steps to 100 times (unreachable).
+    lines += ["*DEFINE_CURVE", "2", "0,0", f"{ramp:.9g},1", f"{t_cons:.9g},1",
+              f"{t_cons * 1.0001:.9g},100", f"{10 * end:.9g},100"]
+    # GAIN = 1 / (K tau) (docs/keywords.md, *DEMFEM_SERVO): K the specimen's
+    # axial stiffness E_s A / H, E_s ~ E*^(2/3) p^(1/3) for Hertzian grains;
+    # tau a tenth of the consolidation.
+    e_star = GRAIN_E / (2 * (1 - GRAIN_NU ** 2))
+    stiffness = e_star ** (2 / 3) * p ** (1 / 3) * area / c.H
+    gain = 1.0 / (stiffness * 0.1 * t_cons)
+    lines += ["*DEMFEM_SERVO", "$      PID       DOF      LCID        SF      GAIN      VMAX",
+              f"{TOP},3,2,{p * area:.9g},{gain:.6g},{vmax:.6g}"]
+    lines += coupling(BOTTOM, PLATEN_FRIC, "grains-bottom")
+    lines += coupling(TOP, PLATEN_FRIC, "grains-top")
+    lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane")
+    lines += region(c)
+    lines += ["*INCLUDE", f"prep_{c.name}.out/specimen.k"]
+    write(os.path.join(HERE, f"tri_{c.name}_{kpa}.k"), lines)
+
+
+if __name__ == "__main__":
+    for c in (SMALL, FULL):
+        prep_deck(c)
+        for kpa in c.pressures:
+            test_deck(c, kpa)
