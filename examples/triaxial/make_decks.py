@@ -57,6 +57,8 @@ GRAIN_E, GRAIN_NU, GRAIN_RHO, GRAIN_FRIC, GRAIN_COR = 5e8, 0.25, 2650.0, 0.5, 0.
 MEMBRANE_E, MEMBRANE_NU, MEMBRANE_T = 1.4e6, 0.49, 0.2e-3
 PLATEN_T = 1e-3
 MEMBRANE_FRIC, PLATEN_FRIC = 0.0, 0.3
+MEMBRANE_SFP = 150.0
+MEMBRANE_MASS_SCALE = 5.0  # beyond the grains': its nodes as heavy as a grain
 
 
 def header(title, end, glstat, d3plot):
@@ -129,21 +131,27 @@ def tube(mesh, c, pid, radius, rings_):
             mesh.shell(pid, [rings_[j][k], rings_[j][k1], rings_[j + 1][k1], rings_[j + 1][k]])
 
 
-def coupling(surfid, frics, title):
+def coupling(surfid, frics, title, sfp=1.0):
     return ["*DEFINE_DE_TO_SURFACE_COUPLING_TITLE", title,
             "$    DESID    SURFID    DESTYP   SURFTYP", f"{GRAINS},{surfid},3,1",
             "$    FRICS     FRICD      DAMP     BSORT", f"{frics},0.0,0.3,20",
-            "$      SFP       SFT", "1.0,1.0"]
+            "$      SFP       SFT", f"{sfp},1.0"]
+
+
+def section(c):
+    """The specimen's cross-section: the membrane's polygon, its faces at R."""
+    return c.nt * c.R ** 2 * math.tan(math.pi / c.nt)
 
 
 def region(c):
     """Region 1: the central third of the height, 0.8 of the radius (the
     fabric and stress inside); region 2: the whole specimen, whose
     Love-Weber stress is the mean of the tractions on it (membrane and
-    platens) by each sphere's equilibrium."""
+    platens) by each sphere's equilibrium, its radius that of the polygon's
+    area (1.3 % above pi R^2 with 16 sides)."""
     return ["*DEMFEM_MEASURE_REGION", "$       ID      TYPE        DT", "1,2,0",
             f"0,0,{c.H / 3:.9g},0,0,{2 * c.H / 3:.9g},{0.8 * c.R:.9g}",
-            "*DEMFEM_MEASURE_REGION", "2,2,0", f"0,0,0,0,0,{c.H:.9g},{c.R:.9g}"]
+            "*DEMFEM_MEASURE_REGION", "2,2,0", f"0,0,0,0,0,{c.H:.9g},{math.sqrt(section(c) / math.pi):.9g}"]
 
 
 def write(path, lines):
@@ -183,7 +191,7 @@ def prep_deck(c):
 
 def test_deck(c, kpa):
     p = kpa * 1e3
-    area = math.pi * c.R ** 2
+    area = section(c)
     mesh = Mesh()
     bottom_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, -PLATEN_T / 2)
     disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, True)
@@ -207,7 +215,7 @@ def test_deck(c, kpa):
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen (servo)", False)
     lines += ["*MAT_ELASTIC", "$      MID        RO         E        PR",
-              f"12,{1000.0 * c.mass_scale},{MEMBRANE_E},{MEMBRANE_NU}",
+              f"12,{1000.0 * c.mass_scale * MEMBRANE_MASS_SCALE},{MEMBRANE_E},{MEMBRANE_NU}",
               "*SECTION_SHELL", "12,9", f"{MEMBRANE_T}",
               "*PART", "membrane", f"{MEMBRANE},12,12"]
     lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
@@ -228,15 +236,19 @@ def test_deck(c, kpa):
               f"{t_cons * 1.0001:.9g},100", f"{10 * end:.9g},100"]
     # GAIN = 1 / (K tau) (docs/keywords.md, *DEMFEM_SERVO): K the specimen's
     # axial stiffness E_s A / H, E_s ~ E*^(2/3) p^(1/3) for Hertzian grains;
-    # tau a tenth of the consolidation.
+    # tau a twentieth of the consolidation.
     e_star = GRAIN_E / (2 * (1 - GRAIN_NU ** 2))
     stiffness = e_star ** (2 / 3) * p ** (1 / 3) * area / c.H
-    gain = 1.0 / (stiffness * 0.1 * t_cons)
+    gain = 1.0 / (stiffness * 0.05 * t_cons)
     lines += ["*DEMFEM_SERVO", "$      PID       DOF      LCID        SF      GAIN      VMAX",
               f"{TOP},3,2,{p * area:.9g},{gain:.6g},{vmax:.6g}"]
     lines += coupling(BOTTOM, PLATEN_FRIC, "grains-bottom")
     lines += coupling(TOP, PLATEN_FRIC, "grains-top")
-    lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane")
+    # A grain against the membrane is a grain against a thin sheet backed by
+    # the cell fluid, not against a half-space of latex (whose Hertz contact
+    # would let a grain sink half its radius in): SFP makes it as stiff as a
+    # contact between grains (E* 1.8 MPa x 150).
+    lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane", MEMBRANE_SFP)
     lines += region(c)
     lines += ["*INCLUDE", f"prep_{c.name}.out/specimen.k"]
     write(os.path.join(HERE, f"tri_{c.name}_{kpa}.k"), lines)
