@@ -193,10 +193,12 @@ def test_deck(c, kpa):
     p = kpa * 1e3
     area = section(c)
     mesh = Mesh()
+    # Normals out of the specimen on all its faces: a closed, oriented
+    # surface whose volume *DEMFEM_MEASURE_VOLUME measures.
     bottom_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, -PLATEN_T / 2)
-    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, True)
+    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, False)
     top_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, c.H + PLATEN_T / 2)
-    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, False)
+    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, True)
     # The membrane from ring to ring, its inner face at R, its end rings the platens' own nodes.
     rm = c.R + MEMBRANE_T / 2
     middle = [ring(mesh, c, rm, -PLATEN_T / 2 + (c.H + PLATEN_T) * j / c.nz) for j in range(1, c.nz)]
@@ -250,6 +252,9 @@ def test_deck(c, kpa):
     # contact between grains (E* 1.8 MPa x 150).
     lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane", MEMBRANE_SFP)
     lines += region(c)
+    # The specimen's volume inside the membrane and platens (volume_1.csv).
+    lines += ["*SET_PART_LIST", "1", f"{BOTTOM},{TOP},{MEMBRANE}",
+              "*DEMFEM_MEASURE_VOLUME", "$       ID      PSID        DT", "1,1,0"]
     lines += ["*INCLUDE", f"prep_{c.name}.out/specimen.k"]
     write(os.path.join(HERE, f"tri_{c.name}_{kpa}.k"), lines)
 

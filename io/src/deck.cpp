@@ -265,6 +265,7 @@ class DeckBuilder : public KeywordSink {
                                  deck_.fem};
     deck_.couplings = couplings_.build(couplings, deck_.warnings);
     deck_.servos = couplings_.build_servos(couplings);
+    lab_.build_volumes(deck_, fem_.part_sets());
     // Injected spheres are numbered above every *NODE.
     for (const NodeCard& nc : nodes) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
     model.first_injected_id = std::max(model.first_injected_id, after_generated);

@@ -6,6 +6,7 @@ namespace {
 
 const Layout kGenerate = {{"PID", 10}, {"N", 10}, {"RMIN", 10}, {"RMAX", 10}, {"SEED", 10}, {"RID", 10}};
 const Layout kExpansion = {{"RID", 10}, {"MODE", 10}, {"TARGET", 10}, {"RATE", 10}};
+const Layout kVolume = {{"ID", 10}, {"PSID", 10}, {"DT", 10}};
 
 }  // namespace
 
@@ -14,6 +15,7 @@ bool LabKeywords::read(const KeywordBlock& b) {
   static const std::vector<KeywordEntry<L>> table = {
       {"DEMFEM_GENERATE", [](L& k, const KeywordBlock& kb) { k.generate(kb); }},
       {"DEMFEM_RADIUS_EXPANSION", [](L& k, const KeywordBlock& kb) { k.expansion(kb); }},
+      {"DEMFEM_MEASURE_VOLUME", [](L& k, const KeywordBlock& kb) { k.volume(kb); }},
   };
   return dispatch(*this, table, b);
 }
@@ -59,6 +61,41 @@ void LabKeywords::expansion(const KeywordBlock& b) {
   check(w, e.check());
   expansion_ = e;
   expansion_where_ = w;
+}
+
+// One card per volume: ID, PSID (a *SET_PART_LIST of FE parts), DT.
+void LabKeywords::volume(const KeywordBlock& b) {
+  need_cards(b, 1);
+  for (const Card& card : b.cards) {
+    const Where w = at(b, card.line);
+    const CardFields f(card, kVolume, w);
+    VolumeCard vc{{}, f.integer(1, 0), w};
+    vc.v.id = f.integer(0, 0);
+    vc.v.dt = f.real(2, 0.0);
+    vc.v.parts = {0};  // checked with its parts at build
+    check(w, vc.v.check());
+    if (vc.psid <= 0) fail(w, "field PSID must be a positive part set id (*SET_PART_LIST)");
+    volumes_.push_back(vc);
+  }
+}
+
+void LabKeywords::build_volumes(world::WorldModel& model,
+                                const std::map<int64_t, std::vector<int64_t>>& part_sets) const {
+  for (const VolumeCard& vc : volumes_) {
+    world::VolumeMeasure v = vc.v;
+    v.parts.clear();
+    const auto it = part_sets.find(vc.psid);
+    if (it == part_sets.end())
+      fail(vc.where, "field PSID: part set " + str(vc.psid) + " is not defined (*SET_PART_LIST)");
+    for (int64_t pid : it->second) {
+      const int32_t p = model.fem.part_index(pid);
+      if (p < 0) fail(vc.where, "field PSID: part " + str(pid) + " is not an FE part (shells or membranes)");
+      v.parts.push_back(p);
+    }
+    for (const world::VolumeMeasure& q : model.volume_measures)
+      if (q.id == v.id) fail(vc.where, "volume " + str(v.id) + " is defined twice");
+    model.volume_measures.push_back(v);
+  }
 }
 
 int64_t LabKeywords::build(world::WorldModel& model, int64_t first_id,

@@ -1,10 +1,12 @@
 #pragma once
-// The soil laboratory's preparation keywords: *DEMFEM_GENERATE (spheres
-// placed at random in a region) and *DEMFEM_RADIUS_EXPANSION (grown to a
-// solid fraction or a stress). Read as they come, resolved once the parts,
+// The soil laboratory's preparation and volume keywords: *DEMFEM_GENERATE
+// (spheres placed at random in a region), *DEMFEM_RADIUS_EXPANSION (grown to
+// a solid fraction or a stress), *DEMFEM_MEASURE_VOLUME (the volume a closed
+// FE surface encloses). Read as they come, resolved once the parts,
 // materials, measurement regions and nodes of the whole deck are known.
 // The fields are in docs/keywords.md.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +28,10 @@ class LabKeywords : public KeywordFamily {
   // line, keyword and field.
   int64_t build(world::WorldModel& model, int64_t first_id,
                 std::vector<std::pair<int64_t, uint32_t>>& index_of) const;
+  // *DEMFEM_MEASURE_VOLUME: its part set resolved into FE part indices (the
+  // FE parts must be resolved).
+  void build_volumes(world::WorldModel& model,
+                     const std::map<int64_t, std::vector<int64_t>>& part_sets) const;
 
  private:
   struct GenerateCard {
@@ -35,6 +41,13 @@ class LabKeywords : public KeywordFamily {
   };
   void generate(const KeywordBlock& b);
   void expansion(const KeywordBlock& b);
+  void volume(const KeywordBlock& b);
+  struct VolumeCard {
+    world::VolumeMeasure v;
+    int64_t psid = 0;
+    Where where;
+  };
+  std::vector<VolumeCard> volumes_;
 
   std::vector<GenerateCard> generations_;
   world::RadiusExpansion expansion_;

@@ -23,4 +23,19 @@ void MeasureWriter::write(const Measurement& m) {
   if (std::fflush(file_) != 0) throw Error(Status::IoError, path_ + ": write failed");
 }
 
+VolumeWriter::VolumeWriter(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw Error(Status::IoError, path + ": cannot write: " + std::strerror(errno));
+  std::fputs("time,volume,inner_volume,area\n", file_);
+}
+
+VolumeWriter::~VolumeWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void VolumeWriter::write(double time, const fem::EnclosedVolume& v) {
+  std::fprintf(file_, "%.9e,%.9e,%.9e,%.9e\n", time, v.volume, v.inner, v.area);
+  if (std::fflush(file_) != 0) throw Error(Status::IoError, path_ + ": write failed");
+}
+
 }  // namespace demfem::io

@@ -18,6 +18,8 @@ OutputFiles::OutputFiles(const world::World& world, const std::string& dir) {
   if (!world.couplings().empty()) rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
   for (const MeasureRegion& r : world.measure_regions())
     measures_.push_back(std::make_unique<MeasureWriter>(dir + "/measure_" + std::to_string(r.id) + ".csv"));
+  for (const world::VolumeMeasure& v : world.volume_measures())
+    volumes_.push_back(std::make_unique<VolumeWriter>(dir + "/volume_" + std::to_string(v.id) + ".csv"));
 }
 
 OutputFiles::~OutputFiles() = default;
@@ -35,6 +37,8 @@ void OutputFiles::write(const world::World& world, const world::OutputsDue& what
     Measurement m;
     if (what.regions[k] && world.measure(k, m) == Status::Ok) measures_[k]->write(m);
   }
+  for (size_t k = 0; k < volumes_.size() && k < what.volumes.size(); ++k)
+    if (what.volumes[k]) volumes_[k]->write(world.time(), world.enclosed_volume(k));
 }
 
 void OutputFiles::close() {

@@ -72,6 +72,15 @@ TEST_F(TriaxialSmall, ConsolidationHoldsTheCellPressureAndTheServoTarget) {
   EXPECT_NEAR(radial / sigma3, 1.0, 0.02) << radial;               // measured 1.008
   EXPECT_EQ(whole.back()[1], 900);                                 // every sphere is in region 2
 
+  // The membrane and platens enclose the specimen: at the start the section
+  // times the height (net of half their thicknesses; measured -0.4 %), and
+  // the cell pressure then compacts it (by 4 % here: measured 8.29e-7 m^3 at
+  // 1 ms, after the specimen relaxed from the mould, to 7.95e-7 at 0.2 s).
+  const auto volume = rows(dir / "tri.out" / "volume_1.csv", 0.0, 0.2);
+  ASSERT_GT(volume.size(), 10u);
+  EXPECT_NEAR(volume.front()[2] / (area * 0.016), 1.0, 0.01);
+  EXPECT_LT(volume.back()[2], 0.99 * volume[1][2]);
+
   // Stage 2: the servo's target is out of reach, so the platen runs down at
   // VMAX = 1/s x H, and the axial stress climbs above the radial.
   const auto end = rows(dir / "tri.out" / "rbdout.csv", 0.215, 0.221, 11);

@@ -50,6 +50,20 @@ World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
     region_clocks_.push_back(c);
   }
   measure_any_step_ = m.measure_any_step;
+  for (const VolumeMeasure& v : m.volume_measures) {
+    const std::string what = "*DEMFEM_MEASURE_VOLUME " + std::to_string(v.id) + ": ";
+    if (FieldCheck e = v.check())
+      throw Error(Status::InvalidInput, what + "field " + e->field + " " + e->rule);
+    for (int32_t p : v.parts)
+      if (p < 0 || p >= static_cast<int32_t>(m.fem.parts.size()))
+        throw Error(Status::InvalidInput, what + "a part is not an FE part");
+    for (const VolumeMeasure& q : volumes_)
+      if (q.id == v.id) throw Error(Status::InvalidInput, what + "the ID is already used by another volume");
+    volumes_.push_back(v);
+    Clock c;
+    c.interval = v.dt > 0.0 ? v.dt : output_.glstat_dt;
+    volume_clocks_.push_back(c);
+  }
   expansion_ = m.expansion;
   const double dtinit = m.time.dtinit;
   // Spheres to come (from a source) limit the step as those there do.
@@ -197,18 +211,26 @@ void World::check_run_length() const {
 }
 
 OutputsDue World::outputs_due() const {
-  OutputsDue due{glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt()), {}};
+  OutputsDue due{glstat_clock_.due(time(), dt()), states_clock_.due(time(), dt()), {}, {}};
   for (const Clock& c : region_clocks_) due.regions.push_back(c.due(time(), dt()));
+  for (const Clock& c : volume_clocks_) due.volumes.push_back(c.due(time(), dt()));
   return due;
 }
 
-OutputsDue World::all_outputs() const { return {true, true, std::vector<uint8_t>(regions_.size(), 1)}; }
+OutputsDue World::all_outputs() const {
+  return {true, true, std::vector<uint8_t>(regions_.size(), 1), std::vector<uint8_t>(volumes_.size(), 1)};
+}
+
+fem::EnclosedVolume World::enclosed_volume(size_t k) const {
+  return fem_ ? fem::enclosed_volume(*fem_, volumes_[k].parts) : fem::EnclosedVolume{};
+}
 
 void World::outputs_written(const OutputsDue& written) {
   if (!written.any()) return;
   glstat_clock_.advance(time(), dt());
   states_clock_.advance(time(), dt());
   for (Clock& c : region_clocks_) c.advance(time(), dt());
+  for (Clock& c : volume_clocks_) c.advance(time(), dt());
 }
 
 bool World::measure_due_next() const {

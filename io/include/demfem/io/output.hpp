@@ -101,6 +101,22 @@ class MeasureWriter {
   std::string path_;
 };
 
+// volume_ID.csv: time,volume,inner_volume,area of one *DEMFEM_MEASURE_VOLUME:
+// the volume its closed surface encloses (mid-surfaces), the same net of
+// half the elements' thicknesses, the surface's area.
+class VolumeWriter {
+ public:
+  explicit VolumeWriter(const std::string& path);  // throws Error(IoError)
+  ~VolumeWriter();
+  VolumeWriter(const VolumeWriter&) = delete;
+  VolumeWriter& operator=(const VolumeWriter&) = delete;
+  void write(double time, const fem::EnclosedVolume& v);
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
 // states.h5: a group /states/NNNNNN per output with `time` and the datasets
 // id (N, int64), position, velocity, angular_velocity, force (N x 3), radius (N).
 // `force` is the contact force (spheres and walls), without body loads.
@@ -153,6 +169,7 @@ class OutputFiles {
   std::unique_ptr<RbdoutWriter> rbdout_;
   std::unique_ptr<RcforcWriter> rcforc_;
   std::vector<std::unique_ptr<MeasureWriter>> measures_;  // [measure regions]
+  std::vector<std::unique_ptr<VolumeWriter>> volumes_;    // [volume measures]
 };
 
 // specimen.k: the spheres of the world now as *NODE,

@@ -18,6 +18,7 @@
 #include "demfem/base/status.hpp"
 #include "demfem/core/simulation.hpp"
 #include "demfem/coupling/coupling.hpp"
+#include "demfem/fem/enclosed_volume.hpp"
 #include "demfem/fem/structure.hpp"
 #include "demfem/world/world_model.hpp"
 
@@ -28,14 +29,18 @@ struct OutputsDue {
   bool glstat = false;           // glstat.csv, rbforc.csv, rcforc.csv
   bool states = false;           // states.h5
   std::vector<uint8_t> regions;  // [measure regions] measure_ID.csv
+  std::vector<uint8_t> volumes;  // [volume measures] volume_ID.csv
   bool any() const {
-    return glstat || states || std::find(regions.begin(), regions.end(), 1) != regions.end();
+    return glstat || states || std::find(regions.begin(), regions.end(), 1) != regions.end() ||
+           std::find(volumes.begin(), volumes.end(), 1) != volumes.end();
   }
   // What this one has that `done` has not.
   OutputsDue except(const OutputsDue& done) const {
-    OutputsDue rest{glstat && !done.glstat, states && !done.states, regions};
+    OutputsDue rest{glstat && !done.glstat, states && !done.states, regions, volumes};
     for (size_t k = 0; k < rest.regions.size() && k < done.regions.size(); ++k)
       rest.regions[k] = regions[k] && !done.regions[k];
+    for (size_t k = 0; k < rest.volumes.size() && k < done.volumes.size(); ++k)
+      rest.volumes[k] = volumes[k] && !done.volumes[k];
     return rest;
   }
 };
@@ -147,6 +152,9 @@ class World {
   double servo_force(size_t k) const;
   double servo_velocity(size_t k) const { return fem_->servo_velocity(servo_motion_[k]); }
   Status measure(size_t k, Measurement& out) const;
+  // The volume measures (*DEMFEM_MEASURE_VOLUME) and what k's surface encloses now.
+  const std::vector<VolumeMeasure>& volume_measures() const { return volumes_; }
+  fem::EnclosedVolume enclosed_volume(size_t k) const;
   // Region k's measurement, the contacts with FE surfaces included.
   Measurement measure(const MeasureRegion& region) const;
 
@@ -251,6 +259,8 @@ class World {
   void drive_servos();
   void add_servo_motions(fem::Model& fm);
   std::vector<MeasureRegion> regions_;
+  std::vector<VolumeMeasure> volumes_;
+  std::vector<Clock> volume_clocks_;
   RadiusExpansion expansion_;
   size_t expansion_region_ = 0;  // index into regions_
   bool growing_ = false;

@@ -44,6 +44,21 @@ struct OutputSchedule {
   }
 };
 
+// *DEMFEM_MEASURE_VOLUME: the volume a closed surface of FE parts encloses
+// (fem/enclosed_volume.hpp), written to volume_ID.csv at DT (0: the glstat
+// interval): a triaxial specimen's membrane and platens.
+struct VolumeMeasure {
+  int64_t id = 0;
+  std::vector<int32_t> parts;  // indices into the FE model's parts
+  double dt = 0.0;
+  // ID positive, DT not negative, at least one part.
+  FieldCheck check() const {
+    if (id <= 0) return FieldError{"ID", "must be a positive integer"};
+    if (parts.empty()) return FieldError{"PSID", "must name at least one FE part"};
+    return rule::not_negative("DT", dt);
+  }
+};
+
 struct WorldModel {
   std::string title;
   Model dem;          // the DEM: materials, parts, contact laws, walls, domain, sources, bonds
@@ -62,6 +77,7 @@ struct WorldModel {
   std::vector<ServoDefinition> servos;
   // *DEMFEM_MEASURE_REGION: measured at their intervals (measure_ID.csv).
   std::vector<MeasureRegion> measure_regions;
+  std::vector<VolumeMeasure> volume_measures;  // *DEMFEM_MEASURE_VOLUME
   // A host measures whenever it likes (the C API): keep the contact forces
   // of every step, not only of the steps a region is due.
   bool measure_any_step = false;
