@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Builds triaxial.csv of one test from its engine outputs (work in progress:
+the three-pressure series, the plots and the Mohr circles come later).
+
+  python3 triaxial.py tri_small_100.out [--cell-kpa 100] [--d 0.9e-3] [--rho 265000]
+
+Columns: time,axial_strain,volumetric_strain,sigma_axial,sigma_radial,
+deviator,mean_stress,solid_fraction,coordination,inertial_number
+(compression positive, as soil mechanics writes them; strains positive in
+compression too), from:
+  axial strain        the top platen's centre (rbdout.csv, part 11) against
+                      its first position, over the specimen's first height;
+  volumetric strain   the volume inside the membrane and platens
+                      (volume_1.csv, inner_volume) against the first;
+  sigma_axial         the spheres' force on the top platen (rcforc.csv,
+                      part 11) over the current section, volume / height;
+  sigma_radial        region 2's Love-Weber radial stress (measure_2.csv:
+                      the whole specimen), and the cell pressure beside it
+                      for the check;
+  solid fraction, coordination   region 1 (the central third);
+  inertial number     I = (d eps_a/dt) d sqrt(rho / p), d the mean grain
+                      diameter and rho the grains' (scaled) density.
+"""
+import argparse
+import csv
+import math
+import os
+
+TOP = 11
+
+
+def rows(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def by_time(rs, pid=None):
+    out = {}
+    for r in rs:
+        if pid is None or int(r["pid" if "pid" in r else "surface"]) == pid:
+            out[round(r["time"], 12)] = r
+    return out
+
+
+def nearest(table, t):
+    keys = sorted(table)
+    best = min(keys, key=lambda k: abs(k - t))
+    return table[best]
+
+
+def build(out_dir, d, rho):
+    rb = by_time(rows(os.path.join(out_dir, "rbdout.csv")), TOP)
+    rc = by_time(rows(os.path.join(out_dir, "rcforc.csv")), TOP)
+    vol = by_time(rows(os.path.join(out_dir, "volume_1.csv")))
+    whole = by_time(rows(os.path.join(out_dir, "measure_2.csv")))
+    centre = by_time(rows(os.path.join(out_dir, "measure_1.csv")))
+    times = sorted(set(rb) & set(rc) & set(vol))
+    z0 = rb[times[0]]["z"]
+    v0 = vol[times[0]]["inner_volume"]
+    # The first height: the top platen's contact face (half its 1 mm
+    # thickness below its centre) above the bottom one's (z = 0, the decks').
+    h0 = z0 - 0.5e-3
+    table = [(t, rb[t]["z"], rc[t]["fz"], vol[t]["inner_volume"], nearest(whole, t), nearest(centre, t))
+             for t in times]
+    out = []
+    prev = None
+    for t, z, fz, v, w, c in table:
+        h = h0 - (z0 - z)
+        eps_a = (z0 - z) / h0
+        eps_v = (v0 - v) / v0
+        area = v / h
+        s_a = fz / area
+        s_r = -0.5 * (w["sxx"] + w["syy"])
+        p = (s_a + 2 * s_r) / 3
+        rate = 0.0 if prev is None or t == prev[0] else (eps_a - prev[1]) / (t - prev[0])
+        inertial = abs(rate) * d * math.sqrt(rho / p) if p > 0 else float("nan")
+        out.append([t, eps_a, eps_v, s_a, s_r, s_a - s_r, p, c["solid_fraction"], c["coordination"], inertial])
+        prev = (t, eps_a)
+    path = os.path.join(out_dir, "triaxial.csv")
+    with open(path, "w") as f:
+        f.write("time,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,mean_stress,"
+                "solid_fraction,coordination,inertial_number\n")
+        for r in out:
+            f.write(",".join(f"{x:.9e}" for x in r) + "\n")
+    return path, out
+
+
+if __name__ == "__main__":
+    a = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    a.add_argument("out_dir")
+    a.add_argument("--cell-kpa", type=float, default=100.0)
+    a.add_argument("--d", type=float, default=0.9e-3, help="mean grain diameter")
+    a.add_argument("--rho", type=float, default=2650.0 * 100, help="grain density (scaled)")
+    args = a.parse_args()
+    path, out = build(args.out_dir, args.d, args.rho)
+    last = out[-1]
+    print(f"{path}: {len(out)} rows; at the end eps_a {last[1]:.4f}, q {last[5] / 1e3:.1f} kPa, "
+          f"sigma_r {last[4] / 1e3:.1f} kPa (cell {args.cell_kpa:g}), eps_v {last[2]:.4f}, I {last[9]:.2e}")
