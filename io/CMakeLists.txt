@@ -10,6 +10,7 @@ add_library(demfem_io
   src/source_keywords.cpp
   src/bond_keywords.cpp
   src/lab_keywords.cpp
+  src/csv_file.cpp
   src/glstat.cpp
   src/rbforc.cpp
   src/rcforc.cpp

@@ -1,25 +1,14 @@
-#include <cerrno>
-#include <cstring>
-
 #include "demfem/io/output.hpp"
 
 namespace demfem::io {
 
-GlstatWriter::GlstatWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw Error(Status::IoError, path + ": cannot write: " + std::strerror(errno));
-  std::fputs(
-      "time,step,dt,particles,contacts,kinetic_energy,rotational_energy,elastic_energy,"
-      "wall_contacts,bridges,removed,rebuilds,fe_internal_energy,fe_kinetic_energy,fe_external_work,"
-      "fe_hourglass_energy,fe_damping_energy,injected,injected_mass,removed_mass,bonds,broken_bonds,"
-      "bond_released_energy,total_energy,external_work,dissipated_energy,capillary_energy,"
-      "surface_elastic_energy\n",
-      file_);
-}
-
-GlstatWriter::~GlstatWriter() {
-  if (file_) std::fclose(file_);
-}
+GlstatWriter::GlstatWriter(const std::string& path)
+    : csv_(path,
+           "time,step,dt,particles,contacts,kinetic_energy,rotational_energy,elastic_energy,"
+           "wall_contacts,bridges,removed,rebuilds,fe_internal_energy,fe_kinetic_energy,fe_external_work,"
+           "fe_hourglass_energy,fe_damping_energy,injected,injected_mass,removed_mass,bonds,broken_bonds,"
+           "bond_released_energy,total_energy,external_work,dissipated_energy,capillary_energy,"
+           "surface_elastic_energy\n") {}
 
 void GlstatWriter::write(const world::World& world) {
   const Simulation& sim = world.dem();
@@ -29,7 +18,7 @@ void GlstatWriter::write(const world::World& world) {
   const world::EnergyBalance b = world.energy_balance();
   double surface_elastic = 0.0;
   for (const coupling::DeSurfaceCoupling& c : world.couplings()) surface_elastic += c.elastic_energy();
-  std::fprintf(file_,
+  std::fprintf(csv_.get(),
                "%.9e,%lld,%.9e,%zu,%lld,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%."
                "9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n",
                sim.time(), static_cast<long long>(sim.steps()), sim.dt(), sim.size(),
@@ -40,7 +29,7 @@ void GlstatWriter::write(const world::World& world) {
                sim.injected_mass(), sim.removed_mass(), static_cast<long long>(sim.bonds().stats().intact),
                static_cast<long long>(sim.bonds().stats().broken), sim.bonds().stats().released_energy,
                b.total(), b.external, b.dissipated(), e.capillary, surface_elastic);
-  if (std::fflush(file_) != 0) throw Error(Status::IoError, path_ + ": write failed");
+  csv_.flush();
 }
 
 }  // namespace demfem::io

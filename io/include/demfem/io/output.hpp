@@ -14,6 +14,22 @@
 
 namespace demfem::io {
 
+// A CSV file of the writers below: opened with its header line, flushed
+// after each output (a run killed midway keeps every row written).
+class CsvFile {
+ public:
+  CsvFile(const std::string& path, const char* header);  // throws Error(IoError)
+  ~CsvFile();
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+  std::FILE* get() const { return file_; }
+  void flush() const;  // throws Error(IoError) naming the file
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
 // glstat.csv: time,step,dt,particles,contacts,kinetic_energy,rotational_energy,
 // then elastic_energy,wall_contacts,bridges,removed,rebuilds, then the FE
 // energies fe_internal_energy,fe_kinetic_energy,fe_external_work,
@@ -26,14 +42,10 @@ namespace demfem::io {
 class GlstatWriter {
  public:
   explicit GlstatWriter(const std::string& path);  // throws Error(IoError)
-  ~GlstatWriter();
-  GlstatWriter(const GlstatWriter&) = delete;
-  GlstatWriter& operator=(const GlstatWriter&) = delete;
   void write(const world::World& world);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // rbforc.csv: time,pid,fx,fy,fz,mx,my,mz, a row per rigid part per output:
@@ -41,15 +53,12 @@ class GlstatWriter {
 // constraint reactions), the moment about its centre of mass.
 class RbforcWriter {
  public:
-  explicit RbforcWriter(const std::string& path);  // throws Error(IoError)
-  ~RbforcWriter();
-  RbforcWriter(const RbforcWriter&) = delete;
-  RbforcWriter& operator=(const RbforcWriter&) = delete;
+  explicit RbforcWriter(const std::string& path)
+      : csv_(path, "time,pid,fx,fy,fz,mx,my,mz\n") {}  // throws Error(IoError)
   void write(const fem::Structure& fem);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // rbdout.csv: time,pid,x,y,z,vx,vy,vz,wx,wy,wz, a row per rigid part per
@@ -57,15 +66,12 @@ class RbforcWriter {
 // angular velocity (the leapfrog values, half a step before t).
 class RbdoutWriter {
  public:
-  explicit RbdoutWriter(const std::string& path);  // throws Error(IoError)
-  ~RbdoutWriter();
-  RbdoutWriter(const RbdoutWriter&) = delete;
-  RbdoutWriter& operator=(const RbdoutWriter&) = delete;
+  explicit RbdoutWriter(const std::string& path)
+      : csv_(path, "time,pid,x,y,z,vx,vy,vz,wx,wy,wz\n") {}  // throws Error(IoError)
   void write(const fem::Structure& fem);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // rcforc.csv: time,surface,fx,fy,fz, a row per surface part of each
@@ -73,15 +79,12 @@ class RbdoutWriter {
 // spheres put on the part (`surface` is the part id).
 class RcforcWriter {
  public:
-  explicit RcforcWriter(const std::string& path);  // throws Error(IoError)
-  ~RcforcWriter();
-  RcforcWriter(const RcforcWriter&) = delete;
-  RcforcWriter& operator=(const RcforcWriter&) = delete;
+  explicit RcforcWriter(const std::string& path)
+      : csv_(path, "time,surface,fx,fy,fz\n") {}  // throws Error(IoError)
   void write(double time, const std::vector<coupling::DeSurfaceCoupling>& couplings);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // measure_ID.csv: time,spheres,solid_fraction,coordination,
@@ -90,15 +93,13 @@ class RcforcWriter {
 // positive).
 class MeasureWriter {
  public:
-  explicit MeasureWriter(const std::string& path);  // throws Error(IoError)
-  ~MeasureWriter();
-  MeasureWriter(const MeasureWriter&) = delete;
-  MeasureWriter& operator=(const MeasureWriter&) = delete;
+  explicit MeasureWriter(const std::string& path)
+      : csv_(path, "time,spheres,solid_fraction,coordination,coordination_mech,sxx,syy,szz,sxy,syz,szx\n") {
+  }  // throws Error(IoError)
   void write(const Measurement& m);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // volume_ID.csv: time,volume,inner_volume,area of one *DEMFEM_MEASURE_VOLUME:
@@ -106,15 +107,12 @@ class MeasureWriter {
 // half the elements' thicknesses, the surface's area.
 class VolumeWriter {
  public:
-  explicit VolumeWriter(const std::string& path);  // throws Error(IoError)
-  ~VolumeWriter();
-  VolumeWriter(const VolumeWriter&) = delete;
-  VolumeWriter& operator=(const VolumeWriter&) = delete;
+  explicit VolumeWriter(const std::string& path)
+      : csv_(path, "time,volume,inner_volume,area\n") {}  // throws Error(IoError)
   void write(double time, const fem::EnclosedVolume& v);
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  CsvFile csv_;
 };
 
 // states.h5: a group /states/NNNNNN per output with `time` and the datasets
