@@ -16,8 +16,10 @@ int usage(std::FILE* out) {
                "usage: demfem run DECK [-o DIR] [--progress SECONDS | -q]\n"
                "  Runs the keyword deck DECK; results go to DIR (default: DECK's name with .out):\n"
                "  glstat.csv, states.h5 + states.xdmf (open in ParaView), summary.json, and\n"
-               "  rbforc.csv when the deck has rigid parts, rcforc.csv when it has\n"
-               "  DE-to-surface couplings. A progress line goes to stderr every 10 s of\n"
+               "  rbforc.csv and rbdout.csv when the deck has rigid parts, rcforc.csv when\n"
+               "  it has DE-to-surface couplings, measure_ID.csv and volume_ID.csv for its\n"
+               "  measurement regions and volumes, specimen.k after a radius expansion\n"
+               "  (README.md lists the columns). A progress line goes to stderr every 10 s of\n"
                "  wall time (--progress SECONDS to change it, -q for none).\n"
                "  demfem --version\n");
   return out == stdout ? 0 : 2;
@@ -79,8 +81,8 @@ int main(int argc, char** argv) {
     std::printf("demfem: FE structures: %lld nodes, %lld shell elements, %lld rigid bodies\n",
                 static_cast<long long>(s.fe_nodes), static_cast<long long>(s.fe_elements),
                 static_cast<long long>(s.rigid_bodies));
-  std::printf("demfem: results in %s/ (glstat.csv, states.h5, states.xdmf, summary.json%s%s)\n",
-              out_dir.c_str(), s.rigid_bodies > 0 ? ", rbforc.csv" : "",
-              s.couplings > 0 ? ", rcforc.csv" : "");
+  std::string files;
+  for (const std::string& f : s.files) files += (files.empty() ? "" : ", ") + f;
+  std::printf("demfem: results in %s/ (%s)\n", out_dir.c_str(), files.c_str());
   return 0;
 }

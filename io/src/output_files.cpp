@@ -10,16 +10,25 @@ OutputFiles::OutputFiles(const world::World& world, const std::string& dir) {
   if (ec) throw Error(Status::IoError, dir + ": cannot create the output directory: " + ec.message());
   glstat_ = std::make_unique<GlstatWriter>(dir + "/glstat.csv");
   states_ = std::make_unique<StatesWriter>(dir);
+  names_ = {"glstat.csv", "states.h5", "states.xdmf", "summary.json"};
   const fem::Structure* fe = world.fem();
   if (fe && !fe->rigid_bodies().empty()) {
     rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv");
     rbdout_ = std::make_unique<RbdoutWriter>(dir + "/rbdout.csv");
+    names_.insert(names_.end(), {"rbforc.csv", "rbdout.csv"});
   }
-  if (!world.couplings().empty()) rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
-  for (const MeasureRegion& r : world.measure_regions())
-    measures_.push_back(std::make_unique<MeasureWriter>(dir + "/measure_" + std::to_string(r.id) + ".csv"));
-  for (const world::VolumeMeasure& v : world.volume_measures())
-    volumes_.push_back(std::make_unique<VolumeWriter>(dir + "/volume_" + std::to_string(v.id) + ".csv"));
+  if (!world.couplings().empty()) {
+    rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
+    names_.push_back("rcforc.csv");
+  }
+  for (const MeasureRegion& r : world.measure_regions()) {
+    names_.push_back("measure_" + std::to_string(r.id) + ".csv");
+    measures_.push_back(std::make_unique<MeasureWriter>(dir + "/" + names_.back()));
+  }
+  for (const world::VolumeMeasure& v : world.volume_measures()) {
+    names_.push_back("volume_" + std::to_string(v.id) + ".csv");
+    volumes_.push_back(std::make_unique<VolumeWriter>(dir + "/" + names_.back()));
+  }
 }
 
 OutputFiles::~OutputFiles() = default;

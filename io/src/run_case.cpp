@@ -120,6 +120,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
   const world::OutputsDue everything = world->all_outputs();
   try {
     files = std::make_unique<OutputFiles>(*world, opt.out_dir);
+    sum.files = files->names();
     write_outputs(everything);  // the start, whatever the schedule
   } catch (const Error& e) {
     sum.status = "error";
@@ -179,6 +180,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
         sum.message = msg;
       } else {
         write_specimen(*world, opt.out_dir + "/specimen.k");
+        sum.files.push_back("specimen.k");
         if (opt.log)
           std::fprintf(opt.log,
                        "demfem: radius expansion reached %s %.6g at t = %.6g; specimen in %s/specimen.k\n",

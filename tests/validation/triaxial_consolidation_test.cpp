@@ -6,7 +6,7 @@
 // (region 2, the whole specimen: its Love-Weber stress is the mean of the
 // tractions the membrane and platens put on it) within 2 % of the cell
 // pressure. Then the strain-controlled stage starts: the platen runs at
-// VMAX and the deviator rises. About 40 s on this machine.
+// VMAX and the deviator rises. About 45 s on this machine.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,11 +82,11 @@ TEST_F(TriaxialSmall, ConsolidationHoldsTheCellPressureAndTheServoTarget) {
   EXPECT_LT(volume.back()[2], 0.99 * volume[1][2]);
 
   // Stage 2: the servo's target is out of reach, so the platen runs down at
-  // VMAX = 1/s x H, and the axial stress climbs above the radial.
-  const auto end = rows(dir / "tri.out" / "rbdout.csv", 0.215, 0.221, 11);
+  // VMAX = 0.25/s x H, and the axial stress climbs above the radial.
+  const auto end = rows(dir / "tri.out" / "rbdout.csv", 0.27, 0.281, 11);
   ASSERT_FALSE(end.empty());
-  EXPECT_NEAR(end.back()[7], -0.016, 1e-9);
-  const auto sheared = rows(dir / "tri.out" / "rcforc.csv", 0.215, 0.221, 11);
+  EXPECT_NEAR(end.back()[7], -0.004, 1e-9);
+  const auto sheared = rows(dir / "tri.out" / "rcforc.csv", 0.27, 0.281, 11);
   EXPECT_GT(mean(sheared, 4) / area, 1.5 * sigma3);
 }
 

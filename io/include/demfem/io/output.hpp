@@ -159,8 +159,11 @@ class OutputFiles {
   // A glstat row (and rbforc, rcforc rows) and/or a state, of the world now.
   void write(const world::World& world, const world::OutputsDue& what);
   void close();  // writes the XDMF index; also called by the destructor
+  // The files it writes, by name: glstat.csv, states.h5, states.xdmf, ...
+  const std::vector<std::string>& names() const { return names_; }
 
  private:
+  std::vector<std::string> names_;
   std::unique_ptr<GlstatWriter> glstat_;
   std::unique_ptr<StatesWriter> states_;
   std::unique_ptr<RbforcWriter> rbforc_;
@@ -195,7 +198,8 @@ struct Summary {
   int64_t couplings = 0;
   int64_t injected = 0;  // spheres put in by *DEFINE_DE_INJECTION
   double injected_mass = 0.0;
-  double removed_mass = 0.0;  // of the spheres that left the domain or the active region
+  double removed_mass = 0.0;       // of the spheres that left the domain or the active region
+  std::vector<std::string> files;  // the result files written (not written to summary.json)
 };
 
 void write_summary(const std::string& path, const Summary& s);  // throws Error(IoError)
