@@ -54,7 +54,7 @@ class Case:
 # 165.1 kPa against 162.6 at 0.125/s, 1.5 %; 168.8 at 0.5/s), inertial number
 # 3e-4; the full one (grains twice as large) at 0.2/s keeps I below 1e-3.
 SMALL = Case("small", 8e-3, 0.40e-3, 0.50e-3, 900, 16, 24, [100], 0.3, 0.2, 0.02, 0.25, 100.0)
-FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 48, 64, [50, 100, 200], 1.2, 0.25, 0.20, 0.2, 100.0)
+FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 48, 64, [50, 100, 200], 0.4, 0.25, 0.20, 0.2, 100.0)
 
 GRAIN_E, GRAIN_NU, GRAIN_RHO, GRAIN_FRIC, GRAIN_COR = 5e8, 0.25, 2650.0, 0.5, 0.5
 MEMBRANE_E, MEMBRANE_NU, MEMBRANE_T = 1.4e6, 0.49, 0.2e-3
