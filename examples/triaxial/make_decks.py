@@ -70,10 +70,14 @@ def header(title, end, glstat, d3plot):
             "*DATABASE_GLSTAT", f"{glstat:.9g}", "*DATABASE_BINARY_D3PLOT", f"{d3plot:.9g}"]
 
 
-def grains(c, fric):
+def grains(c, fric, pentol=0.01):
+    """The grains' part and contact law; `pentol` the initial overlaps worth a
+    warning (a specimen prepared under stress starts with overlaps of 1-2 %
+    of the radius: its stress, not a meshing error)."""
     rho = GRAIN_RHO * c.mass_scale
     return ["*CONTROL_DISCRETE_ELEMENT", "$    NDAMP     TDAMP      FRIC", f"0.0,0.0,{fric}",
-            "*DEMFEM_DE_MODEL", "$    MODEL       COR", f"1,{GRAIN_COR}",
+            "*DEMFEM_DE_MODEL", "$    MODEL       COR     FRICT      SKIN    PENTOL",
+            f"1,{GRAIN_COR},0.0,0.2,{pentol}",
             "*MAT_ELASTIC", "$      MID        RO         E        PR", f"1,{rho},{GRAIN_E},{GRAIN_NU}",
             "*PART", "grains", f"{GRAINS},0,1"]
 
@@ -216,7 +220,7 @@ def test_deck(c, kpa):
     # consolidation and hold; stage 2: the target steps out of reach.
     ramp = 0.5 * t_cons
     lines = header(f"triaxial {c.name}: cell pressure {kpa} kPa", end, end / 200, end / 10)
-    lines += grains(c, GRAIN_FRIC)
+    lines += grains(c, GRAIN_FRIC, 0.05)
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen (servo)", False)
     lines += ["*MAT_ELASTIC", "$      MID        RO         E        PR",

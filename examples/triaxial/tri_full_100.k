@@ -12,8 +12,8 @@ $   ENDTIM
 $    NDAMP     TDAMP      FRIC
 0.0,0.0,0.5
 *DEMFEM_DE_MODEL
-$    MODEL       COR
-1,0.5
+$    MODEL       COR     FRICT      SKIN    PENTOL
+1,0.5,0.0,0.2,0.05
 *MAT_ELASTIC
 $      MID        RO         E        PR
 1,265000.0,500000000.0,0.25
