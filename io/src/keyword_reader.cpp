@@ -256,8 +256,11 @@ void read_file(std::istream& in, KeywordSink& sink, const std::string* file,
         throw Error(Status::InvalidInput,
                     here.prefix() + "'" + card.text + "' includes itself (" + loop + key + ")");
       }
-    // Only a regular file: a FIFO or a device (/dev/stdin) could block forever.
-    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    // Only a regular file: a FIFO or a device (/dev/stdin) could block
+    // forever, and so could some files of the kernel's (/proc/kmsg).
+    const bool kernel =
+        key.rfind("/proc/", 0) == 0 || key.rfind("/sys/", 0) == 0 || key.rfind("/dev/", 0) == 0;
+    if (kernel || (fs::exists(path, ec) && !fs::is_regular_file(path, ec)))
       throw Error(Status::InvalidInput, here.prefix() + "'" + card.text + "' is not a regular file");
     std::ifstream included(path, std::ios::binary);
     if (!included)

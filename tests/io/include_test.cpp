@@ -71,6 +71,8 @@ TEST_F(Include, AMissingFileIsRefusedNamingTheInclude) {
 TEST_F(Include, OnlyRegularFilesAreRead) {
   const std::string main = write("main.k", std::string(kHead) + "*INCLUDE\n/dev/stdin\n*END\n");
   EXPECT_TRUE(contains(error_reading(main), "'/dev/stdin' is not a regular file"));
+  write("main.k", std::string(kHead) + "*INCLUDE\n/proc/kmsg\n*END\n");  // a regular file that blocks
+  EXPECT_TRUE(contains(error_reading(main), "'/proc/kmsg' is not a regular file"));
   fs::create_directories(dir / "adir");
   write("main.k", std::string(kHead) + "*INCLUDE\nadir\n*END\n");
   EXPECT_TRUE(contains(error_reading(main), "'adir' is not a regular file"));
