@@ -25,13 +25,11 @@ void World::start_expansion() {
 }
 
 Status World::grow() {
-  std::vector<PointContact> surface;
-  for (const coupling::DeSurfaceCoupling& c : couplings_)
-    surface.insert(surface.end(), c.point_contacts().begin(), c.point_contacts().end());
+  surface_contacts(growth_contacts_);  // no allocation once it has grown
   const double rel = expansion_.rate * dt() * growth_error_;
   const std::vector<double>& r = sim_->particles().radius;
   const double r_max = r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
-  const Status s = sim_->grow_radii(1.0 + rel, surface);
+  const Status s = sim_->grow_radii(1.0 + rel, growth_contacts_);
   if (s != Status::Ok) return fail(s, sim_->last_error());
   for (coupling::DeSurfaceCoupling& c : couplings_) c.note_sphere_growth(std::abs(rel) * r_max);
   return Status::Ok;

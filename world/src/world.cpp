@@ -244,10 +244,15 @@ bool World::measure_due_next() const {
   return false;
 }
 
+void World::surface_contacts(std::vector<PointContact>& out) const {
+  out.clear();
+  for (const coupling::DeSurfaceCoupling& c : couplings_)
+    out.insert(out.end(), c.point_contacts().begin(), c.point_contacts().end());
+}
+
 Measurement World::measure(const MeasureRegion& region) const {
   std::vector<PointContact> surface;
-  for (const coupling::DeSurfaceCoupling& c : couplings_)
-    surface.insert(surface.end(), c.point_contacts().begin(), c.point_contacts().end());
+  surface_contacts(surface);
   return demfem::measure(region, *sim_, surface);
 }
 

@@ -273,6 +273,10 @@ class World {
   bool measure_any_step_ = false;
   // Whether the step after this one ends on a region's output (or the run's end).
   bool measure_due_next() const;
+  // The contacts of every coupling's last call, as the spheres feel them,
+  // into `out` (cleared first).
+  void surface_contacts(std::vector<PointContact>& out) const;
+  std::vector<PointContact> growth_contacts_;  // scratch of grow(), kept between steps
   std::string error_;
   std::vector<std::string> warnings_;
   double initial_energy_ = 0.0;  // EnergyBalance::initial
