@@ -23,6 +23,27 @@ const double kHistoryCos = std::cos(45.0 * 3.14159265358979323846 / 180.0);
 
 double curve_at(const Loading& l, int curve, double t) { return l.curve_value(curve, t, 0.0); }
 
+// True when the point xc is at least `reach` from the triangle a-b-c, by
+// cheap tests before the exact closest point: its plane further than reach,
+// or the point outside an edge by s (in the plane) with sqrt(h^2 + s^2)
+// past the reach (no square roots: both sides scaled by |nrm|^2 |m|^2, m the
+// edge's in-plane outward normal times |nrm| |e|). False: maybe within.
+bool triangle_beyond(const Vec3& xc, const Vec3& a, const Vec3& b, const Vec3& c, double reach) {
+  const Vec3 nrm = cross(b - a, c - a);
+  const double nn = norm2(nrm);
+  const double height = dot(xc - a, nrm);  // |nrm| times the height
+  if (height * height >= reach * reach * nn) return true;
+  const double in_plane2 = reach * reach * nn - height * height;  // (reach^2 - h^2) |nrm|^2
+  const Vec3* v[3] = {&a, &b, &c};
+  for (int e = 0; e < 3; ++e) {
+    const Vec3& p0 = *v[e];
+    const Vec3 m = cross(*v[(e + 1) % 3] - p0, nrm);  // outward for a right-handed triangle
+    const double sd = dot(xc - p0, m);                // s |m|
+    if (sd > 0.0 && sd * sd * nn >= in_plane2 * norm2(m)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::pair<DeSurfaceCoupling::HistoryIt, DeSurfaceCoupling::HistoryIt> DeSurfaceCoupling::history_of(
@@ -98,8 +119,8 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
     const std::array<Vec3, 4> xs{xn[static_cast<size_t>(nd[0])], xn[static_cast<size_t>(nd[1])],
                                  xn[static_cast<size_t>(nd[2])], xn[static_cast<size_t>(nd[3])]};
     // Cheap rejections before the exact closest point: the segment's box,
-    // grown by the contact reach, must hold the centre; a triangle's plane
-    // must pass within reach.
+    // grown by the contact reach, must hold the centre; its triangles must
+    // pass within reach.
     const double reach = r + seg_half_t_[s];
     const bool triangle = nd[2] == nd[3];
     bool apart = false;
@@ -109,26 +130,12 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
       apart = xc[ax] < lo - reach || xc[ax] > hi + reach;
     }
     if (apart) continue;
-    if (triangle) {
-      const Vec3 nrm = cross(xs[1] - xs[0], xs[2] - xs[0]);
-      const double nn = norm2(nrm);
-      const double height = dot(xc - xs[0], nrm);  // |nrm| times the height
-      if (height * height >= reach * reach * nn) continue;
-      // Outside an edge by s (in the plane), the point is at least
-      // sqrt(h^2 + s^2) away: reject without the exact closest point when
-      // that passes the reach (no square roots: both sides scaled by
-      // |nrm|^2 |m|^2, m the edge's in-plane outward normal times |nrm| |e|).
-      const double in_plane2 = reach * reach * nn - height * height;  // (reach^2 - h^2) |nrm|^2
-      bool outside = false;
-      for (int e = 0; e < 3 && !outside; ++e) {
-        const Vec3& p0 = xs[static_cast<size_t>(e)];
-        const Vec3 m =
-            cross(xs[static_cast<size_t>((e + 1) % 3)] - p0, nrm);  // outward for a right-handed triangle
-        const double sd = dot(xc - p0, m);                          // s |m|
-        outside = sd > 0.0 && sd * sd * nn >= in_plane2 * norm2(m);
-      }
-      if (outside) continue;
-    }
+    // A quad is its two triangles 0-1-2 and 0-2-3 (closest_point_segment):
+    // apart when both are.
+    if (triangle ? triangle_beyond(xc, xs[0], xs[1], xs[2], reach)
+                 : triangle_beyond(xc, xs[0], xs[1], xs[2], reach) &&
+                       triangle_beyond(xc, xs[0], xs[2], xs[3], reach))
+      continue;
     const ClosestPoint cp = closest_point_segment(xc, xs, triangle);
     if (cp.distance >= reach) continue;
     scratch_.push_back(cp);
