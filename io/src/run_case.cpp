@@ -156,6 +156,9 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     const double loop_seconds = seconds_since(t_start) - output_seconds;
     sum.wall_seconds = loop_seconds;
     sum.particle_steps_per_second = loop_seconds > 0.0 ? particle_steps / loop_seconds : 0.0;
+    sum.seconds_dem = world->phase_seconds().dem;
+    sum.seconds_fe = world->phase_seconds().fe;
+    sum.seconds_coupling = world->phase_seconds().coupling;
     // The final state is always written; after a failure too where it is
     // still finite (the guard stopped it: what it shows is the cause), else
     // the last finite one is the one written at its interval.

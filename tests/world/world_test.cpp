@@ -111,3 +111,21 @@ TEST(World, ANonFiniteTargetIsRefusedAndChangesNothing) {
 
 }  // namespace
 }  // namespace demfem::world
+
+namespace demfem::world {
+namespace {
+
+TEST(World, PhaseSecondsAddUpWithinTheStepsTotal) {
+  PlateWorld pw(kR + 0.001, 0.5);
+  auto w = pw.build();
+  EXPECT_EQ(w->phase_seconds().total, 0.0);
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(w->step(), Status::Ok);
+  const World::PhaseSeconds& s = w->phase_seconds();
+  EXPECT_GT(s.dem, 0.0);
+  EXPECT_GT(s.coupling, 0.0);  // the host plate's coupling
+  EXPECT_GE(s.fe, 0.0);
+  EXPECT_LE(s.dem + s.fe + s.coupling, s.total);
+}
+
+}  // namespace
+}  // namespace demfem::world

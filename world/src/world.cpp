@@ -1,6 +1,7 @@
 #include "demfem/world/world.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <iterator>
@@ -284,27 +285,41 @@ Status World::step(bool energy) {
 }
 
 Status World::step_once(bool energy) {
+  using Wall = std::chrono::steady_clock;  // (Clock is the output schedule's)
+  auto seconds = [](Wall::time_point a, Wall::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  const Wall::time_point t0 = Wall::now();
   if (!servos_.empty()) drive_servos();  // from the contact forces of now
   if (growing_)
     if (const Status s = grow(); s != Status::Ok) return s;
   // The energy guard looks at least every kEnergyCheckSteps steps (summing
   // the energies changes no force: the steps stay the same bits).
   energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;
+  const Wall::time_point t1 = Wall::now();
   const Status sd = sim_->step(energy, measure_due_next());
   if (sd != Status::Ok) return fail(sd, sim_->last_error());
+  const Wall::time_point t2 = Wall::now();
+  phase_.dem += seconds(t1, t2);
   if (fem_) {
     const Status s = fem_->step();
     if (s != Status::Ok) return fail(s, fem_->last_error());
     for (coupling::DeSurfaceCoupling& c : couplings_) c.count_first_half_work(*fem_, dt());
     place_hosts();
   }
+  const Wall::time_point t3 = Wall::now();
+  phase_.fe += seconds(t2, t3);
   for (coupling::DeSurfaceCoupling& c : couplings_) {
     const Status s = c.add_forces(*sim_, *fem_);
     if (s != Status::Ok) return fail(s, c.last_error());
   }
+  const Wall::time_point t4 = Wall::now();
+  phase_.coupling += seconds(t3, t4);
   add_host_forces();
   if (growing_) check_expansion();
-  return energy ? check_energy() : Status::Ok;
+  const Status se = energy ? check_energy() : Status::Ok;
+  phase_.total += seconds(t0, Wall::now());
+  return se;
 }
 
 Status World::advance(double h, int64_t& substeps) {

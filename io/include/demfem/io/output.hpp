@@ -192,6 +192,9 @@ struct Summary {
   int64_t removed = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
+  // Of wall_seconds, the steps' phases (world::World::phase_seconds): the
+  // DEM, the FE structures, the DE-to-surface couplings.
+  double seconds_dem = 0.0, seconds_fe = 0.0, seconds_coupling = 0.0;
   int64_t fe_nodes = 0;
   int64_t fe_elements = 0;
   int64_t rigid_bodies = 0;

@@ -187,6 +187,14 @@ class World {
   const TimeControl& time_control() const { return time_control_; }
   const OutputSchedule& output_schedule() const { return output_; }
   int64_t surface_contacts() const;
+  // Wall-clock seconds the steps spent in each phase so far (LS-DYNA's
+  // timing summary): the DEM (neighbour search, sphere contacts, walls,
+  // integration), the FE structures, the couplings; the rest of a step
+  // (servos, growth, hosts, the energy check) is the step's total less these.
+  struct PhaseSeconds {
+    double dem = 0.0, fe = 0.0, coupling = 0.0, total = 0.0;
+  };
+  const PhaseSeconds& phase_seconds() const { return phase_; }
   const std::string& last_error() const { return error_; }
   // What the set-up found worth a word (initial penetrations).
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -252,6 +260,7 @@ class World {
   std::vector<coupling::DeSurfaceCoupling> couplings_;
   std::vector<Host> hosts_;
   double stable_dt_ = 0.0;
+  PhaseSeconds phase_;
   Clock glstat_clock_, states_clock_;
   std::vector<ServoDefinition> servos_;
   std::vector<size_t> servo_motion_;  // [servos] index into the FE model's motions
