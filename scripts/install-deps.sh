@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs, with apt, the Debian 12 packages that demfem's build and tests need.
 # Idempotent and quiet: it does nothing (and prints nothing) when all are present.
-# Usage: scripts/install-deps.sh [--bench]   (--bench adds the peer codes and
-#        the tools the side-by-side benchmark uses)
+# Usage: scripts/install-deps.sh [--bench] [--examples]   (--bench adds the
+#        peer codes and the tools the side-by-side benchmark uses; --examples
+#        ParaView's pvbatch and a virtual display, for the examples' renders)
 set -euo pipefail
 
 # abigail-tools: the C ABI check; python3-numpy and python3-matplotlib: the
@@ -10,9 +11,13 @@ set -euo pipefail
 # runtime libraries: the checking build (sanitizers, libFuzzer) of scripts/check.sh.
 packages=(build-essential cmake pkg-config libgtest-dev libhdf5-dev libeigen3-dev libfcl-dev libccd-dev
   abigail-tools python3 python3-numpy python3-matplotlib clang libclang-rt-14-dev)
-if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libbenchmark-dev liggghts lammps python3 time)
-fi
+for arg in "$@"; do
+  case "$arg" in
+    --bench) packages+=(libbenchmark-dev liggghts lammps python3 time) ;;
+    --examples) packages+=(paraview python3-paraview xvfb xauth) ;;
+    *) echo "install-deps: unknown option $arg (--bench, --examples)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -28,5 +28,6 @@ endif()
 # and a host program built against the installed library.
 add_subdirectory(capi)
 add_subdirectory(python)
+add_subdirectory(triaxial)
 add_subdirectory(abi)
 add_subdirectory(install)

@@ -20,12 +20,14 @@ mould and then tested inside a latex membrane:
 Grains, membrane and platens have their own friction (the couplings' FRICS).
 Output regions: 1 the central third of the specimen (its stress and fabric).
 
-Run: python3 make_decks.py           (the full decks and the small variant)
+Run: python3 make_decks.py [--out DIR]   (the full decks, the small variant and
+     the validation series' loose and stiff-membrane variants of both)
 """
 import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+OUT = HERE  # where the decks go (--out)
 
 # Part and id plan: spheres part 1 (node ids from 100001 on, generated);
 # FE parts 10 bottom platen, 11 top platen, 12 membrane (or 13 mould).
@@ -53,8 +55,14 @@ class Case:
 # Shear rates: the small variant is rate-independent at 0.25/s (peak deviator
 # 165.1 kPa against 162.6 at 0.125/s, 1.5 %; 168.8 at 0.5/s), inertial number
 # 3e-4; the full one (grains twice as large) at 0.2/s keeps I below 1e-3.
-SMALL = Case("small", 8e-3, 0.40e-3, 0.50e-3, 900, 16, 24, [100], 0.3, 0.2, 0.02, 0.25, 100.0)
-FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 48, 64, [50, 100, 200], 0.4, 0.25, 0.20, 0.2, 100.0)
+# The membrane's elements are about half a grain (small) or a smallest grain's
+# radius (full) on a side: a node pressed by the cell pressure onto a grain's
+# top stays there only while the membrane's stiffness E t exceeds the node's
+# load over the grain's radius, p A_node / R (tests/validation/
+# triaxial_lattice_test.cpp); with elements as large as a grain the membrane
+# slid into the pores and folded (an element collapsed at 10 % strain).
+SMALL = Case("small", 8e-3, 0.40e-3, 0.50e-3, 900, 50, 32, [50, 100, 200], 0.3, 0.2, 0.20, 0.25, 100.0)
+FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 112, 72, [50, 100, 200], 0.4, 0.25, 0.20, 0.2, 100.0)
 
 GRAIN_E, GRAIN_NU, GRAIN_RHO, GRAIN_FRIC, GRAIN_COR = 5e8, 0.25, 2650.0, 0.5, 0.5
 MEMBRANE_E, MEMBRANE_NU, MEMBRANE_T = 1.4e6, 0.49, 0.2e-3
@@ -90,9 +98,9 @@ def rigid_part(pid, mid, secid, title, fixed):
 
 
 class Mesh:
-    def __init__(self):
+    def __init__(self, first_node=1):
         self.nodes, self.shells = [], []
-        self.next_node, self.next_shell = 1, 1
+        self.next_node, self.next_shell = first_node, 1
 
     def node(self, x, y, z):
         k = self.next_node
@@ -150,15 +158,23 @@ def section(c):
     return c.nt * c.R ** 2 * math.tan(math.pi / c.nt)
 
 
-def region(c):
+def region(c, around=True):
     """Region 1: the central third of the height, 0.8 of the radius (the
-    fabric and stress inside); region 2: the whole specimen, whose
-    Love-Weber stress is the mean of the tractions on it (membrane and
-    platens) by each sphere's equilibrium, its radius that of the polygon's
-    area (1.3 % above pi R^2 with 16 sides)."""
+    fabric and stress inside); region 2: a cylinder well around the
+    specimen (1.5 R, a quarter of the height beyond each end), holding all
+    its spheres however it deforms: the Love-Weber sum over them is the
+    whole specimen's, sum x (x) f over the tractions the membrane and
+    platens put on it (each sphere's equilibrium), and that sum over the
+    volume the membrane encloses (volume_1.csv) is the specimen's mean
+    stress (triaxial.py scales region 2's stress by the region's volume
+    over that one). In the mould (`around` False) region 2 is the mould's
+    inside, where the spheres are generated and whose stress the growth
+    reaches: its radius that of the polygon's area."""
     return ["*DEMFEM_MEASURE_REGION", "$       ID      TYPE        DT", "1,2,0",
             f"0,0,{c.H / 3:.9g},0,0,{2 * c.H / 3:.9g},{0.8 * c.R:.9g}",
-            "*DEMFEM_MEASURE_REGION", "2,2,0", f"0,0,0,0,0,{c.H:.9g},{math.sqrt(section(c) / math.pi):.9g}"]
+            "*DEMFEM_MEASURE_REGION", "2,2,0",
+            f"0,0,{-0.25 * c.H:.9g},0,0,{1.25 * c.H:.9g},{1.5 * c.R:.9g}" if around else
+            f"0,0,0,0,0,{c.H:.9g},{math.sqrt(section(c) / math.pi):.9g}"]
 
 
 def write(path, lines):
@@ -166,7 +182,9 @@ def write(path, lines):
         f.write("\n".join(lines + ["*END"]) + "\n")
 
 
-def prep_deck(c):
+def prep_deck(c, loose=False):
+    """The preparation; `loose`: the grains keep their friction while they
+    grow (a loose specimen of the same grains), written as prep_NAME_loose.k."""
     mesh = Mesh()
     # Platens' contact faces at z = 0 and z = H (mid-planes half a thickness out).
     bottom_ring = ring(mesh, c, c.R, -PLATEN_T / 2)
@@ -174,32 +192,40 @@ def prep_deck(c):
     top_ring = ring(mesh, c, c.R, c.H + PLATEN_T / 2)
     disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, False)
     rm = c.R + PLATEN_T / 2  # the mould's inner face at R
-    rings_ = [ring(mesh, c, rm, -PLATEN_T + (c.H + 2 * PLATEN_T) * j / c.nz) for j in range(c.nz + 1)]
+    # The mould's polygon is the membrane's (the same sides: no grain stands
+    # out of the membrane later), its quads tall: a rigid cylinder needs no rows.
+    rows = 4
+    rings_ = [ring(mesh, c, rm, -PLATEN_T + (c.H + 2 * PLATEN_T) * j / rows) for j in range(rows + 1)]
     tube(mesh, c, MOULD, rm, rings_)
     # Generated at 0.78 of the final radii (a solid fraction near 0.3), grown dense.
     s0 = 0.78
     p_prep = 0.5 * min(c.pressures) * 1e3
     steps_rate = 4.0  # per second: a relative growth of 3e-5 a step
     lines = header(f"triaxial {c.name}: specimen preparation", c.prep_end, c.prep_end / 20, c.prep_end / 4)
-    lines += grains(c, 0.0)  # frictionless growth: a dense specimen
+    lines += grains(c, GRAIN_FRIC if loose else 0.0)  # frictionless growth: a dense specimen
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen", True)
     lines += rigid_part(MOULD, 13, 13, "mould", True)
     lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
     for pid, title in ((BOTTOM, "grains-bottom"), (TOP, "grains-top"), (MOULD, "grains-mould")):
         lines += coupling(pid, 0.0, title)
-    lines += region(c)
+    lines += region(c, around=False)
     lines += ["*DEMFEM_GENERATE", "$      PID         N      RMIN      RMAX      SEED       RID",
               f"{GRAINS},{c.n},{s0 * c.r_min:.9g},{s0 * c.r_max:.9g},1,2",
               "*DEMFEM_RADIUS_EXPANSION", "$      RID      MODE    TARGET      RATE",
               f"2,2,{p_prep:.9g},{steps_rate}"]
-    write(os.path.join(HERE, f"prep_{c.name}.k"), lines)
+    write(os.path.join(OUT, f"prep_{c.name}{'_loose' if loose else ''}.k"), lines)
 
 
-def test_deck(c, kpa):
+def test_deck(c, kpa, loose=False, membrane_scale=1.0):
+    """The test at `kpa`; on the loose specimen (tri_NAME_loose_P.k), or with
+    the membrane's modulus times `membrane_scale` (tri_NAME_P_stiff.k; its
+    density too, for the same wave speed and time step)."""
     p = kpa * 1e3
     area = section(c)
-    mesh = Mesh()
+    # Node ids above the specimen's: its spheres follow the preparation
+    # deck's own FE nodes (*DEMFEM_GENERATE numbers them after its largest id).
+    mesh = Mesh(first_node=1000001)
     # Normals out of the specimen on all its faces: a closed, oriented
     # surface whose volume *DEMFEM_MEASURE_VOLUME measures.
     bottom_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, -PLATEN_T / 2)
@@ -224,7 +250,8 @@ def test_deck(c, kpa):
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen (servo)", False)
     lines += ["*MAT_ELASTIC", "$      MID        RO         E        PR",
-              f"12,{1000.0 * c.mass_scale * MEMBRANE_MASS_SCALE},{MEMBRANE_E},{MEMBRANE_NU}",
+              f"12,{1000.0 * c.mass_scale * MEMBRANE_MASS_SCALE * membrane_scale:.9g},"
+              f"{MEMBRANE_E * membrane_scale:.9g},{MEMBRANE_NU}",
               "*SECTION_SHELL", "12,9", f"{MEMBRANE_T}",
               "*PART", "membrane", f"{MEMBRANE},12,12"]
     lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
@@ -257,17 +284,36 @@ def test_deck(c, kpa):
     # the cell fluid, not against a half-space of latex (whose Hertz contact
     # would let a grain sink half its radius in): SFP makes it as stiff as a
     # contact between grains (E* 1.8 MPa x 150).
-    lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane", MEMBRANE_SFP)
+    # (A stiffer membrane keeps the same contact: its E* grows with the
+    # membrane's modulus, so SFP shrinks by as much.)
+    lines += coupling(MEMBRANE, MEMBRANE_FRIC, "grains-membrane", MEMBRANE_SFP / membrane_scale)
     lines += region(c)
     # The specimen's volume inside the membrane and platens (volume_1.csv).
     lines += ["*SET_PART_LIST", "1", f"{BOTTOM},{TOP},{MEMBRANE}",
               "*DEMFEM_MEASURE_VOLUME", "$       ID      PSID        DT", "1,1,0"]
-    lines += ["*INCLUDE", f"prep_{c.name}.out/specimen.k"]
-    write(os.path.join(HERE, f"tri_{c.name}_{kpa}.k"), lines)
+    specimen = f"prep_{c.name}_loose" if loose else f"prep_{c.name}"
+    lines += ["*INCLUDE", f"{specimen}.out/specimen.k"]
+    name = f"tri_{c.name}_loose_{kpa}" if loose else f"tri_{c.name}_{kpa}"
+    write(os.path.join(OUT, name + ("_stiff" if membrane_scale != 1.0 else "") + ".k"), lines)
+
+
+def write_case(c):
+    """The preparation and the series of cell pressures."""
+    prep_deck(c)
+    for kpa in c.pressures:
+        test_deck(c, kpa)
 
 
 if __name__ == "__main__":
+    import sys
+    if len(sys.argv) == 3 and sys.argv[1] == "--out":
+        OUT = sys.argv[2]
+        os.makedirs(OUT, exist_ok=True)
     for c in (SMALL, FULL):
-        prep_deck(c)
-        for kpa in c.pressures:
-            test_deck(c, kpa)
+        write_case(c)
+    # The variants the validation series runs (tests/triaxial): a loose
+    # specimen, and a membrane ten times stiffer.
+    for c in (SMALL, FULL):
+        prep_deck(c, loose=True)
+        test_deck(c, 100, loose=True)
+        test_deck(c, 100, membrane_scale=10.0)

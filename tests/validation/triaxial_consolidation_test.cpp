@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -56,26 +57,38 @@ TEST_F(TriaxialSmall, ConsolidationHoldsTheCellPressureAndTheServoTarget) {
   // The test deck includes prep_small.out/specimen.k beside it.
   fs::copy_file(kExample + "tri_small_100.k", dir / "tri_small_100.k");
   opt.out_dir = (dir / "tri.out").string();
-  const Summary tri = run_case(read_deck((dir / "tri_small_100.k").string()), opt);
+  world::WorldModel m = read_deck((dir / "tri_small_100.k").string());
+  m.time.end_time = 0.28;  // stage 1 and 2 % of stage 2
+  const Summary tri = run_case(std::move(m), opt);
   ASSERT_EQ(tri.status, "ok") << tri.message;
 
-  const double sigma3 = 100e3, r = 4e-3;
-  const double area = 16 * r * r * std::tan(M_PI / 16);  // the membrane's 16-sided section
+  const double sigma3 = 100e3, r = 4e-3, height = 0.016;
+  const double area = 50 * r * r * std::tan(M_PI / 50);  // the membrane's 50-sided section
   // The end of stage 1 (the pressure ramps to 0.1 s and holds to 0.2 s).
   const auto platen = rows(dir / "tri.out" / "rcforc.csv", 0.15, 0.2, 11);
+  const auto top = rows(dir / "tri.out" / "rbdout.csv", 0.15, 0.2, 11);
   const auto whole = rows(dir / "tri.out" / "measure_2.csv", 0.15, 0.2);
-  ASSERT_GT(platen.size(), 10u);
-  ASSERT_GT(whole.size(), 10u);
-  const double axial = mean(platen, 4) / area;                     // the spheres push the top platen up
-  const double radial = -0.5 * (mean(whole, 5) + mean(whole, 6));  // tension positive in the CSV
-  EXPECT_NEAR(axial / sigma3, 1.0, 0.02) << axial;                 // measured 0.999
-  EXPECT_NEAR(radial / sigma3, 1.0, 0.02) << radial;               // measured 1.008
-  EXPECT_EQ(whole.back()[1], 900);                                 // every sphere is in region 2
+  ASSERT_GE(platen.size(), 8u);  // the deck's output every 5 ms
+  ASSERT_GE(whole.size(), 8u);
+  const double axial = mean(platen, 4) / area;  // the spheres push the top platen up
+  // Region 2 (1.5 r wide, from -H/4 to 5H/4) holds every sphere: its
+  // Love-Weber sum is the whole specimen's, which over the specimen's
+  // volume (the section times the platens' gap, the platen's contact face
+  // half its 1 mm below its centre) is the specimen's mean stress.
+  const double v_region = M_PI * std::pow(1.5 * r, 2) * 1.5 * height;
+  const double v_specimen = area * (mean(top, 4) - 0.5e-3);
+  const double radial =
+      -0.5 * (mean(whole, 5) + mean(whole, 6)) * v_region / v_specimen;  // tension positive in the CSV
+  std::printf("after consolidation: axial %.2f kPa, radial %.2f kPa\n", axial / 1e3, radial / 1e3);
+  EXPECT_NEAR(axial / sigma3, 1.0, 0.02) << axial;
+  EXPECT_NEAR(radial / sigma3, 1.0, 0.02) << radial;
+  EXPECT_EQ(whole.back()[1], 900);  // every sphere is in region 2
 
   // The membrane and platens enclose the specimen: at the start the section
   // times the height (net of half their thicknesses; measured -0.4 %), and
-  // the cell pressure then compacts it (by 4 % here: measured 8.29e-7 m^3 at
-  // 1 ms, after the specimen relaxed from the mould, to 7.95e-7 at 0.2 s).
+  // the cell pressure then presses the membrane into the outer pores (by
+  // 7 % of the volume here, measured 8.02e-7 m^3 at the start to 7.45e-7
+  // at 0.18 s, while the platens close by 0.6 %).
   const auto volume = rows(dir / "tri.out" / "volume_1.csv", 0.0, 0.2);
   ASSERT_GT(volume.size(), 10u);
   EXPECT_NEAR(volume.front()[2] / (area * 0.016), 1.0, 0.01);
