@@ -52,9 +52,10 @@ class Case:
         self.mass_scale = mass_scale  # density scaling (quasi-static)
 
 
-# Shear rates: the small variant is rate-independent at 0.25/s (peak deviator
-# 165.1 kPa against 162.6 at 0.125/s, 1.5 %; 168.8 at 0.5/s), inertial number
-# 3e-4; the full one (grains twice as large) at 0.2/s keeps I below 1e-3.
+# Shear rates: the small variant is rate-independent at 0.25/s (on an earlier,
+# coarser membrane its peak deviator was 165.1 kPa against 162.6 at 0.125/s,
+# 1.5 %; 168.8 at 0.5/s), inertial number below 5e-4; the full one (grains
+# twice as large) at 0.2/s keeps I below 1e-3 (8.8e-4 at 50 kPa).
 # The membrane's elements are about half a grain (small) or a smallest grain's
 # radius (full) on a side: a node pressed by the cell pressure onto a grain's
 # top stays there only while the membrane's stiffness E t exceeds the node's
@@ -165,9 +166,9 @@ def region(c, around=True):
     its spheres however it deforms: the Love-Weber sum over them is the
     whole specimen's, sum x (x) f over the tractions the membrane and
     platens put on it (each sphere's equilibrium), and that sum over the
-    volume the membrane encloses (volume_1.csv) is the specimen's mean
-    stress (triaxial.py scales region 2's stress by the region's volume
-    over that one). In the mould (`around` False) region 2 is the mould's
+    specimen's volume is its mean stress (triaxial.py scales region 2's
+    stress by the region's volume over the specimen's, section times
+    height). In the mould (`around` False) region 2 is the mould's
     inside, where the spheres are generated and whose stress the growth
     reaches: its radius that of the polygon's area."""
     return ["*DEMFEM_MEASURE_REGION", "$       ID      TYPE        DT", "1,2,0",
@@ -202,7 +203,7 @@ def prep_deck(c, loose=False):
     p_prep = 0.5 * min(c.pressures) * 1e3
     steps_rate = 4.0  # per second: a relative growth of 3e-5 a step
     lines = header(f"triaxial {c.name}: specimen preparation", c.prep_end, c.prep_end / 20, c.prep_end / 4)
-    lines += grains(c, GRAIN_FRIC if loose else 0.0)  # frictionless growth: a dense specimen
+    lines += grains(c, GRAIN_FRIC if loose else 0.0)  # frictionless growth: dense; with friction: loose
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen", True)
     lines += rigid_part(MOULD, 13, 13, "mould", True)
