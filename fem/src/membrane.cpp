@@ -36,8 +36,7 @@ Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 void set_failure(ElementFailure& failure, int64_t id, double det_c) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
-                "element %lld: membrane collapsed (its area vanished at an integration point: det C = %.3g, "
-                "or not finite)",
+                "element %lld: membrane collapsed or turned inside out (det C = %.3g, or not finite)",
                 static_cast<long long>(id), det_c);
   failure.element = id;
   failure.message = buf;
@@ -113,18 +112,15 @@ bool quad_forces(const ElementBlock& eb, const std::vector<uint32_t>& list, cons
     const Vec3 d1 = x[nd[1]] - x0;
     const Vec3 d2 = x[nd[2]] - x0;
     const Vec3 d3 = x[nd[3]] - x0;
-    // A point whose own normal turns against the element's (diagonals) is a
-    // fold: a membrane has no bending stiffness and folds as a fabric does
-    // (the wrinkle of a shortened triaxial membrane, an airbag's folds), and
-    // its stress follows from C whichever side the fold lies, as a
-    // triangle's does. Only a point whose area vanishes stops the run.
+    // The element's current normal (diagonals): each point must stay on its side.
+    const Vec3 ne = cross(d2, d3 - d1);
     Vec3 fe[4];
     for (int g = 0; g < 4; ++g, geo += 9) {
       const Vec3 f1 = geo[1] * d1 + geo[2] * d2 + geo[3] * d3;
       const Vec3 f2 = geo[5] * d1 + geo[6] * d2 + geo[7] * d3;
       double det_c, s[3];
       const bool ok = point_stress(law, first_point + 4 * i + static_cast<size_t>(g), f1, f2, det_c, s);
-      if (!ok) {
+      if (!ok || !(dot(cross(f1, f2), ne) > 0.0)) {
         set_failure(failure, eb.id[list[i]], det_c);
         return false;
       }

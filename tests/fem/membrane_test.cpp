@@ -491,7 +491,7 @@ TEST(MembraneInput, BadElementsAndMaterialsAreRejectedByElement) {
   EXPECT_NO_THROW(MembraneBlock(block(good), viscoelastic(), x0.data()));
 }
 
-TEST(MembraneInput, CollapsedElementStopsTheRunNamingItAndAFoldGoesOn) {
+TEST(MembraneInput, CollapsedOrInvertedElementStopsTheRunNamingIt) {
   const std::vector<Vec3> x0 = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}};
   MembraneBlock b(block({{0, 1, 2, 3}, {1, 4, 5, 5}}, 11), elastic(), x0.data());
   std::vector<Vec3> v(6);
@@ -507,19 +507,13 @@ TEST(MembraneInput, CollapsedElementStopsTheRunNamingItAndAFoldGoesOn) {
   EXPECT_FALSE(run(x, failure));
   EXPECT_EQ(failure.element, 12);
   EXPECT_NE(failure.message.find("element 12"), std::string::npos) << failure.message;
-  // The quad's corner 2 pushed through the diagonal 1-3: a fold, which a
-  // membrane may make (no bending stiffness); its forces push the corner
-  // back out.
+  // The quad's corner 2 pushed through the diagonal 1-3 (turned inside out there).
   x = x0;
   x[2] = {0.3, 0.3, 0.0};
   failure = {};
-  {
-    std::vector<Vec3> f(6);
-    ForceTotals totals;
-    EXPECT_TRUE(b.add_forces(x.data(), v.data(), 1e-6, f.data(), totals, failure)) << failure.message;
-    EXPECT_GT(f[2].x, 0.0);
-    EXPECT_GT(f[2].y, 0.0);
-  }
+  EXPECT_FALSE(run(x, failure));
+  EXPECT_EQ(failure.element, 11);
+  EXPECT_NE(failure.message.find("element 11"), std::string::npos) << failure.message;
   // A non-finite position.
   x = x0;
   x[4].x = std::nan("");

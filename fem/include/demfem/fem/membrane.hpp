@@ -39,11 +39,10 @@ class MembraneBlock {
   // internal_power += sum f . v of the forces added). Each call advances the
   // viscoelastic history by dt (dt = 0: an instantaneous, short-time
   // response). Returns false, with `failure` set, on an element with an
-  // integration point whose area has collapsed (det C <= 1e-12), or with a
-  // result that is not finite; then f is partly updated and the run must
-  // stop. A folded quad (a point's normal against the element's) goes on: a
-  // membrane folds as a fabric does. Never throws; allocates only for the
-  // failure message.
+  // integration point whose area has collapsed (det C <= 1e-12) or, in a
+  // quad, turned against the element's current normal (diagonal cross
+  // product), or with a result that is not finite; then f is partly updated
+  // and the run must stop. Never throws; allocates only for the failure message.
   bool add_forces(const Vec3* x, const Vec3* v, double dt, Vec3* f, ForceTotals& totals,
                   ElementFailure& failure);
 
