@@ -53,16 +53,7 @@ std::string fcc_deck() {
   return os.str();
 }
 
-std::vector<std::vector<double>> rows(const std::string& csv) {
-  std::vector<std::vector<double>> out;
-  const std::vector<std::string> lines = split(csv, '\n');
-  for (size_t k = 1; k < lines.size(); ++k) {
-    std::vector<double> row;
-    for (const std::string& cell : split(lines[k], ',')) row.push_back(std::stod(cell));
-    out.push_back(row);
-  }
-  return out;
-}
+std::vector<std::vector<double>> rows(const std::string& csv) { return csv_rows(csv); }
 
 using MeasureRegionRun = TempDir;
 

@@ -33,6 +33,20 @@ inline std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// The rows of a CSV text as numbers: the header line, empty lines and '#'
+// comments left out (the result files: glstat.csv, measure_ID.csv, ...).
+inline std::vector<std::vector<double>> csv_rows(const std::string& text) {
+  std::vector<std::vector<double>> out;
+  const std::vector<std::string> lines = split(text, '\n');
+  for (size_t k = 1; k < lines.size(); ++k) {
+    if (lines[k].empty() || lines[k][0] == '#') continue;
+    std::vector<double> row;
+    for (const std::string& cell : split(lines[k], ',')) row.push_back(std::stod(cell));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 // The raw text of "key": value in summary.json.
 inline std::string json_value(const std::string& json, const std::string& key) {
   const std::string tag = "\"" + key + "\": ";

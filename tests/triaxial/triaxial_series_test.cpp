@@ -72,17 +72,7 @@ Variant variant() {
 
 fs::path work_dir() { return env("DEMFEM_TRIAXIAL_DIR"); }
 
-std::vector<std::vector<double>> csv_rows(const fs::path& csv) {
-  std::vector<std::vector<double>> out;
-  const std::vector<std::string> lines = split(slurp(csv), '\n');
-  for (size_t k = 1; k < lines.size(); ++k) {
-    if (lines[k].empty() || lines[k][0] == '#') continue;
-    std::vector<double> r;
-    for (const std::string& c : split(lines[k], ',')) r.push_back(std::stod(c));
-    out.push_back(std::move(r));
-  }
-  return out;
-}
+std::vector<std::vector<double>> csv_rows(const fs::path& csv) { return test::csv_rows(slurp(csv)); }
 
 // One point of a test's curve, compression positive (as triaxial.py).
 struct Point {

@@ -31,13 +31,10 @@ const std::string kExample = std::string(DEMFEM_SOURCE_DIR) + "/examples/triaxia
 // rcforc/rbdout, whose second is `id`; id < 0: any).
 std::vector<std::vector<double>> rows(const fs::path& csv, double t0, double t1, int id = -1) {
   std::vector<std::vector<double>> out;
-  const std::vector<std::string> lines = split(slurp(csv), '\n');
-  for (size_t k = 1; k < lines.size(); ++k) {
-    std::vector<double> r;
-    for (const std::string& c : split(lines[k], ',')) r.push_back(std::stod(c));
-    if (r.empty() || r[0] < t0 || r[0] > t1) continue;
+  for (std::vector<double>& r : csv_rows(slurp(csv))) {
+    if (r[0] < t0 || r[0] > t1) continue;
     if (id >= 0 && static_cast<int>(r[1]) != id) continue;
-    out.push_back(r);
+    out.push_back(std::move(r));
   }
   return out;
 }
