@@ -37,6 +37,15 @@ FieldCheck Material::check() const {
     if (!(gi >= 0.0 && gi <= g0)) return FieldError{"GI", "must lie in [0, G0]"};
     return rule::not_negative("BETA", beta);
   }
+  if (kind == MaterialKind::Rubber) {
+    if (FieldCheck e =
+            rule::first({rule::not_negative("A", mooney_rivlin_a), rule::not_negative("B", mooney_rivlin_b)}))
+      return e;
+    if (!(mooney_rivlin_a + mooney_rivlin_b > 0.0)) return FieldError{"A", "and B must not both be zero"};
+    if (!(poisson >= 0.49 && poisson <= 0.5))
+      return FieldError{"PR", "must lie in [0.49, 0.5] (rubber is nearly incompressible)"};
+    return std::nullopt;
+  }
   if (FieldCheck e = rule::positive("E", youngs)) return e;
   if (!(poisson > -1.0 && poisson < 0.5)) return FieldError{"PR", "must lie in (-1, 0.5)"};
   return std::nullopt;

@@ -47,6 +47,10 @@ struct ElasticLaw {
   ElasticPlaneStress law;
   void operator()(size_t, const double e[3], double s[3]) const { law.stress(e, s); }
 };
+struct RubberLaw {
+  RubberPlaneStress law;
+  void operator()(size_t, const double e[3], double s[3]) const { law.stress(e, s); }
+};
 struct ViscoLaw {
   ViscoelasticPlaneStress::Step st;
   ViscoelasticPoint* hist;
@@ -172,8 +176,16 @@ MembraneBlock::MembraneBlock(ElementBlock elements, const Material& material, co
       wave_speed_ = std::sqrt(e0 / (mat_.density * (1.0 - nu0 * nu0)));
       break;
     }
+    case MaterialKind::Rubber:
+      if (FieldCheck e = mat_.check()) invalid(first, mat + e->field + " " + e->rule);
+      rubber_ = RubberPlaneStress(mat_.mooney_rivlin_a, mat_.mooney_rivlin_b);
+      // The small-strain moduli: E = 6 (A + B), nu = 1/2 (incompressible).
+      wave_speed_ = std::sqrt(6.0 * (mat_.mooney_rivlin_a + mat_.mooney_rivlin_b) / (mat_.density * 0.75));
+      break;
     default:
-      invalid(first, mat + "membranes (ELFORM 5, 9) take *MAT_ELASTIC or *MAT_VISCOELASTIC only");
+      invalid(first, mat +
+                         "membranes (ELFORM 5, 9) take *MAT_ELASTIC, *MAT_VISCOELASTIC or "
+                         "*MAT_MOONEY-RIVLIN_RUBBER only");
   }
 
   // Elements: checks, the two lists, reference geometry.
@@ -312,6 +324,10 @@ bool MembraneBlock::add_forces(const Vec3* x, const Vec3* v, double dt, Vec3* f,
     const ElasticLaw law{elastic_};
     ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
          quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, failure);
+  } else if (mat_.kind == MaterialKind::Rubber) {
+    const RubberLaw law{rubber_};
+    ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
+         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, failure);
   } else {
     const ViscoLaw law{visco_.step(dt), hist_.data(), s_last_.data()};
     ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
@@ -339,6 +355,9 @@ void MembraneBlock::point_output(size_t k, int g, const Vec3* x, double stress[6
   if (mat_.kind == MaterialKind::Elastic) {
     elastic_.stress(e, s);
     e33 = elastic_.thickness_strain(e);
+  } else if (mat_.kind == MaterialKind::Rubber) {
+    rubber_.stress(e, s);
+    e33 = RubberPlaneStress::thickness_strain(e);
   } else {
     s[0] = s_last_[3 * j];
     s[1] = s_last_[3 * j + 1];

@@ -93,6 +93,9 @@ void Model::validate(const Loading& loading) const {
     if (m.kind == MaterialKind::Viscoelastic) {
       if (!(m.bulk > 0.0) || !(m.g0 > 0.0) || !(m.gi >= 0.0 && m.gi <= m.g0) || !(m.beta >= 0.0))
         invalid(what + ": *MAT_VISCOELASTIC needs BULK > 0, G0 > 0, 0 <= GI <= G0, BETA >= 0");
+    } else if (m.kind == MaterialKind::Rubber) {
+      if (FieldCheck e = m.check())
+        invalid(what + ": *MAT_MOONEY-RIVLIN_RUBBER field " + e->field + " " + e->rule);
     } else {
       if (!(m.youngs > 0.0) || !std::isfinite(m.youngs))
         invalid(what + ": Young's modulus E must be positive");

@@ -224,6 +224,8 @@ ShellBlock::ShellBlock(ElementBlock elements, const Material& material, ShellSec
                   (mat_.kind == MaterialKind::Rigid ? std::string("*MAT_RIGID")
                    : mat_.kind == MaterialKind::Viscoelastic
                        ? std::string("*MAT_VISCOELASTIC (use a membrane section)")
+                   : mat_.kind == MaterialKind::Rubber
+                       ? std::string("*MAT_MOONEY-RIVLIN_RUBBER (use a membrane section)")
                        : "of kind " + std::to_string(static_cast<int>(mat_.kind))));
     if (!(mat_.youngs > 0.0) || !std::isfinite(mat_.youngs))
       invalid(e_, 0, "Young's modulus E of material " + std::to_string(mat_.id) + " must be > 0");

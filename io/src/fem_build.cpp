@@ -116,8 +116,10 @@ void FemKeywords::Build::materials_and_parts() {
       for (const MaterialCard& mc : k.materials_)
         if (mc.m.id == pc.mid) m = &mc.m;
       if (!m)
-        fail(pc.where, "material " + str(pc.mid) + " of " + part +
-                           " is not defined (*MAT_ELASTIC, *MAT_RIGID or *MAT_VISCOELASTIC)");
+        fail(
+            pc.where,
+            "material " + str(pc.mid) + " of " + part +
+                " is not defined (*MAT_ELASTIC, *MAT_RIGID, *MAT_VISCOELASTIC or *MAT_MOONEY-RIVLIN_RUBBER)");
       out.materials.push_back(*m);
     }
     p.material = it->second;

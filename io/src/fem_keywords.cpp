@@ -25,6 +25,8 @@ const Layout kRigid1 = {{"MID", 10}, {"RO", 10},     {"E", 10}, {"PR", 10},
 const Layout kRigid2 = {{"CMO", 10}, {"CON1", 10}, {"CON2", 10}};
 const Layout kVisco = {{"MID", 10}, {"RO", 10},   {"BULK", 10}, {"G0", 10},
                        {"GI", 10},  {"BETA", 10}, {"REF", 10}};
+const Layout kRubber1 = {{"MID", 10}, {"RO", 10}, {"PR", 10}, {"A", 10}, {"B", 10}, {"REF", 10}};
+const Layout kRubber2 = {{"SGL", 10}, {"SW", 10}, {"ST", 10}, {"LCID", 10}};
 const Layout kSetHeader = {{"SID", 10}, {"DA1", 10}, {"DA2", 10}, {"DA3", 10}, {"DA4", 10}, {"SOLVER", 10}};
 const Layout kPartList = {{"PID1", 10}, {"PID2", 10}, {"PID3", 10}, {"PID4", 10},
                           {"PID5", 10}, {"PID6", 10}, {"PID7", 10}, {"PID8", 10}};
@@ -88,6 +90,10 @@ bool FemKeywords::read(const KeywordBlock& b) {
       {"MAT_VISCOELASTIC_TITLE", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, true); }},
       {"MAT_006", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, false); }},
       {"MAT_006_TITLE", [](F& k, const KeywordBlock& kb) { k.viscoelastic(kb, true); }},
+      {"MAT_MOONEY-RIVLIN_RUBBER", [](F& k, const KeywordBlock& kb) { k.rubber(kb, false); }},
+      {"MAT_MOONEY-RIVLIN_RUBBER_TITLE", [](F& k, const KeywordBlock& kb) { k.rubber(kb, true); }},
+      {"MAT_027", [](F& k, const KeywordBlock& kb) { k.rubber(kb, false); }},
+      {"MAT_027_TITLE", [](F& k, const KeywordBlock& kb) { k.rubber(kb, true); }},
       {"SET_PART_LIST",
        [](F& k, const KeywordBlock& kb) { k.id_set(kb, false, "part", kPartList, k.part_sets_); }},
       {"SET_PART_LIST_TITLE",
@@ -133,7 +139,14 @@ const std::string& FemKeywords::shell_section_file(int64_t secid) const {
 
 std::string FemKeywords::material_keyword(int64_t mid) const {
   for (const MaterialCard& mc : materials_)
-    if (mc.m.id == mid) return mc.m.kind == fem::MaterialKind::Rigid ? "*MAT_RIGID" : "*MAT_VISCOELASTIC";
+    if (mc.m.id == mid) switch (mc.m.kind) {
+        case fem::MaterialKind::Rigid:
+          return "*MAT_RIGID";
+        case fem::MaterialKind::Rubber:
+          return "*MAT_MOONEY-RIVLIN_RUBBER";
+        default:
+          return "*MAT_VISCOELASTIC";
+      }
   return {};
 }
 
@@ -349,6 +362,36 @@ void FemKeywords::viscoelastic(const KeywordBlock& b, bool titled) {
   const fem::Material::Moduli e0 = fem::Material::from_bulk_shear(m.bulk, m.g0);
   m.youngs = e0.youngs;
   m.poisson = e0.poisson;
+  add_material(mc);
+}
+
+// *MAT_MOONEY-RIVLIN_RUBBER: card 1 MID, RO, PR, A, B, REF; card 2 (SGL, SW,
+// ST, LCID: LS-DYNA's fit of A and B to a uniaxial test) may be given blank.
+void FemKeywords::rubber(const KeywordBlock& b, bool titled) {
+  const size_t first = titled ? 1 : 0;
+  need_cards(b, first + 1);
+  if (b.cards.size() > first + 2) fail(at(b, b.cards[first + 2].line), "unexpected extra card");
+  const Where w = at(b, b.cards[first].line);
+  const CardFields f(b.cards[first], kRubber1, w);
+  MaterialCard mc{{}, w};
+  fem::Material& m = mc.m;
+  m.kind = fem::MaterialKind::Rubber;
+  m.id = f.integer(0, 0);
+  if (m.id <= 0) fail(w, "field MID must be a positive material id");
+  const std::string mat = "material " + str(m.id) + ": ";
+  m.density = f.real(1, 0.0);
+  m.poisson = f.real(2, 0.0);
+  m.mooney_rivlin_a = f.real(3, 0.0);
+  m.mooney_rivlin_b = f.real(4, 0.0);
+  if (f.real(5, 0.0) != 0.0) fail(w, mat + "field REF (a reference geometry) is not supported; leave it 0");
+  if (b.cards.size() > first + 1) {
+    const Where w2 = at(b, b.cards[first + 1].line);
+    const CardFields g(b.cards[first + 1], kRubber2, w2);
+    if (g.integer(3, 0) != 0)
+      fail(w2, mat + "field LCID (fitting A and B to a test curve) is not supported; give A and B");
+  }
+  if (FieldCheck e = m.check()) fail(w, mat + "field " + e->field + " " + e->rule);
+  m.youngs = 6.0 * (m.mooney_rivlin_a + m.mooney_rivlin_b);
   add_material(mc);
 }
 

@@ -184,6 +184,7 @@ class FemKeywords : public KeywordFamily {
   void hourglass(const KeywordBlock& b, bool titled);
   void rigid(const KeywordBlock& b, bool titled);
   void viscoelastic(const KeywordBlock& b, bool titled);
+  void rubber(const KeywordBlock& b, bool titled);
   void add_material(const MaterialCard& mc);
   void id_set(const KeywordBlock& b, bool titled, const std::string& kind, const std::vector<Field>& layout,
               std::map<int64_t, std::vector<int64_t>>& sets);

@@ -354,6 +354,84 @@ TEST(MembraneUniaxial, WorkOfTheRampIsTheStrainEnergy) {
   EXPECT_NEAR(work, energy, 1e-4 * energy);
 }
 
+// *MAT_MOONEY-RIVLIN_RUBBER of latex-like constants.
+constexpr double kRubberA = 0.2e6, kRubberB = 0.03e6;
+Material rubber() {
+  Material m;
+  m.id = 5;
+  m.kind = MaterialKind::Rubber;
+  m.density = kRho;
+  m.poisson = 0.49;
+  m.mooney_rivlin_a = kRubberA;
+  m.mooney_rivlin_b = kRubberB;
+  m.youngs = 6.0 * (kRubberA + kRubberB);
+  return m;
+}
+
+TEST(MembraneRubber, SqueezedQuadHoldsWithMooneyRivlinsReaction) {
+  // A 2 x 1 quad squeezed to lambda1 = 0.35 along x with the free contraction
+  // of uniaxial stress (lambda2 = lambda1^(-1/2)): St. Venant-Kirchhoff would
+  // have passed its peak (1/sqrt(3)); the rubber's reaction on the x = L side
+  // is -P11 t W, P11 = 2 (lambda - lambda^-2) (A + B / lambda) (1e-10
+  // relative), and the thickness stretch 1 / (lambda1 lambda2).
+  const double lx = 2.0, w = 1.0, l1 = 0.35, l2 = 1.0 / std::sqrt(l1);
+  const std::vector<Vec3> x0 = {{0, 0, 0}, {lx, 0, 0}, {lx, w, 0}, {0, w, 0}};
+  std::vector<Vec3> x(4);
+  for (int i = 0; i < 4; ++i) x[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
+  MembraneBlock b(block({{0, 1, 2, 3}}), rubber(), x0.data());
+  std::vector<Vec3> f(4), v(4);
+  ForceTotals totals;
+  ElementFailure failure;
+  ASSERT_TRUE(b.add_forces(x.data(), v.data(), 1e-6, f.data(), totals, failure)) << failure.message;
+  const double p11 = 2.0 * (l1 - 1.0 / (l1 * l1)) * (kRubberA + kRubberB / l1);  // < 0
+  const double reaction = p11 * kT * w;
+  EXPECT_NEAR(f[1].x + f[2].x, -reaction, 1e-10 * std::abs(reaction));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(f[i].y, 0.0, 1e-10 * std::abs(reaction));
+  double sig[6], e[6];
+  b.element_output(0, x.data(), sig, e);
+  const double l3 = 1.0 / (l1 * l2);
+  EXPECT_NEAR(e[2], 0.5 * (l3 * l3 - 1.0), 1e-12);
+  // Cauchy sigma11 = P11 lambda1 / J with J = 1: incompressible.
+  EXPECT_NEAR(sig[0], p11 * l1, 1e-10 * std::abs(p11));
+}
+
+TEST(MembraneRubber, WorkOfASqueezeAndStretchIsTheStrainEnergy) {
+  // Slow linear ramps of the nodes (not a uniaxial path on the way; the
+  // law's energy is path independent) to a squeeze lambda1 = 0.5 and to a
+  // stretch lambda1 = 2 with lambda2 = lambda1^(-1/2): the work -integral of
+  // the power dt equals W t A0, W = A (I1 - 3) + B (I2 - 3),
+  // I1 = lambda^2 + 2 / lambda, I2 = 2 lambda + 1 / lambda^2, within 1e-4
+  // relative. The stable step uses the small-strain speed sqrt(8 (A + B) / rho).
+  const double lx = 2.0, w = 1.0;
+  const std::vector<Vec3> x0 = {{0, 0, 0}, {lx, 0, 0}, {lx, w, 0}, {0, w, 0}};
+  for (const double l1 : {0.5, 2.0}) {
+    const double l2 = 1.0 / std::sqrt(l1);
+    std::vector<Vec3> xe(4), v(4), x(4);
+    for (int i = 0; i < 4; ++i) {
+      xe[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
+      v[i] = xe[i] - x0[i];  // over a unit time
+    }
+    MembraneBlock b(block({{0, 1, 2, 3}}), rubber(), x0.data());
+    const int n = 4000;
+    const double dt = 1.0 / n;
+    double work = 0.0, p_prev = 0.0;
+    for (int s = 1; s <= n; ++s) {
+      for (int i = 0; i < 4; ++i) x[i] = x0[i] + (s * dt) * v[i];
+      std::vector<Vec3> f(4);
+      ForceTotals totals;
+      ElementFailure failure;
+      ASSERT_TRUE(b.add_forces(x.data(), v.data(), dt, f.data(), totals, failure)) << failure.message;
+      work -= 0.5 * (p_prev + totals.internal_power) * dt;
+      p_prev = totals.internal_power;
+    }
+    const double i1 = l1 * l1 + 2.0 / l1, i2 = 2.0 * l1 + 1.0 / (l1 * l1);
+    const double energy = (kRubberA * (i1 - 3.0) + kRubberB * (i2 - 3.0)) * kT * lx * w;
+    EXPECT_NEAR(work, energy, 1e-4 * energy) << l1;
+    const double c = std::sqrt(8.0 * (kRubberA + kRubberB) / kRho);
+    EXPECT_NEAR(b.stable_time_step(x0.data()), 1.0 / c, 1e-14 / c);
+  }
+}
+
 TEST(MembraneViscoelastic, HeldEquibiaxialStretchRelaxesWithThePlaneStressTimeConstant) {
   // A unit square (a quad and, beside it, two triangles) stretched lambda =
   // 1.05 equibiaxially in a step of length zero, then held. The reaction on

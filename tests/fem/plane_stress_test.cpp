@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace demfem::fem {
@@ -154,6 +155,87 @@ TEST(PlaneStressViscoelastic, ShortTimeModuli) {
   ViscoelasticPlaneStress::stress(law.step(0.0), e, p, s);
   EXPECT_NEAR(s[0], youngs(kK, kG0) * 0.01, 1e-12 * kK);
   EXPECT_NEAR(s[1], 0.0, 1e-12 * kK);
+}
+
+// *MAT_MOONEY-RIVLIN_RUBBER: latex-like constants (A, B in Pa).
+constexpr double kA = 0.18e6, kB = 0.05e6;
+
+// In-plane Green-Lagrange strain of principal stretches l1, l2.
+std::array<double, 3> stretch(double l1, double l2) {
+  return {0.5 * (l1 * l1 - 1.0), 0.5 * (l2 * l2 - 1.0), 0.0};
+}
+
+TEST(PlaneStressRubber, UniaxialNominalStressIsMooneyRivlins) {
+  // Uniaxial stress of incompressible rubber: lambda2 = lambda3 =
+  // lambda^(-1/2), S22 = 0 and P11 = lambda S11 = 2 (lambda - lambda^-2)
+  // (A + B / lambda), in tension and in compression (1e-12 relative).
+  const RubberPlaneStress law(kA, kB);
+  for (const double l : {0.3, 0.6, 0.9, 1.0, 1.1, 1.5, 3.0}) {
+    const auto e = stretch(l, 1.0 / std::sqrt(l));
+    double s[3];
+    law.stress(e.data(), s);
+    const double p = 2.0 * (l - 1.0 / (l * l)) * (kA + kB / l);
+    EXPECT_NEAR(l * s[0], p, 1e-12 * (kA + kB) * (1.0 + 1.0 / (l * l))) << l;
+    EXPECT_NEAR(s[1], 0.0, 1e-12 * (kA + kB) / (l * l)) << l;
+    EXPECT_EQ(s[2], 0.0);
+    // The thickness stretch of incompressibility: lambda3^2 = 1 + 2 E33 = 1 / lambda.
+    EXPECT_NEAR(1.0 + 2.0 * RubberPlaneStress::thickness_strain(e.data()), 1.0 / l, 1e-14 / l) << l;
+  }
+}
+
+TEST(PlaneStressRubber, EquibiaxialNominalStressIsMooneyRivlins) {
+  // Equibiaxial stretch lambda (lambda3 = lambda^-2): P = lambda S11 =
+  // 2 (lambda - lambda^-5) (A + B lambda^2) (1e-12 relative).
+  const RubberPlaneStress law(kA, kB);
+  for (const double l : {0.7, 0.95, 1.05, 1.4, 2.0}) {
+    const auto e = stretch(l, l);
+    double s[3];
+    law.stress(e.data(), s);
+    const double p = 2.0 * (l - std::pow(l, -5.0)) * (kA + kB * l * l);
+    const double scale = (kA + kB * l * l) * (l + std::pow(l, -5.0));
+    EXPECT_NEAR(l * s[0], p, 1e-12 * scale) << l;
+    EXPECT_NEAR(s[1], s[0], 1e-12 * scale) << l;
+  }
+}
+
+TEST(PlaneStressRubber, SmallStrainIsIncompressibleHookeWithShearModulusTwiceAPlusB) {
+  // Linearised: the plane-stress law of E = 6 (A + B), nu = 1/2, and
+  // S12 = 2 G E12 with G = 2 (A + B): within 1e-5 relative at strains of 1e-6.
+  const RubberPlaneStress law(kA, kB);
+  const ElasticPlaneStress hooke(6.0 * (kA + kB), 0.5);
+  const double e[3] = {1.0e-6, -0.4e-6, 0.7e-6};
+  double s[3], sh[3];
+  law.stress(e, s);
+  hooke.stress(e, sh);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s[i], sh[i], 1e-5 * 6.0 * (kA + kB) * 1e-6) << i;
+  EXPECT_NEAR(sh[2], 2.0 * 2.0 * (kA + kB) * e[2], 1e-15 * kA);
+}
+
+TEST(PlaneStressRubber, CompressionStiffensWhereStVenantKirchhoffSoftens) {
+  // Uniaxial compression to lambda = 0.1: St. Venant-Kirchhoff's nominal
+  // stress P = E lambda (lambda^2 - 1) / 2 turns back at lambda = 1/sqrt(3)
+  // (a squeezed element collapses); neo-Hooke's (B = 0),
+  // P = 2 A (lambda - lambda^-2), falls ever faster: its slope (differences
+  // of 1e-3 in lambda) never below the small-strain E = 6 A and growing.
+  const RubberPlaneStress law(kA, 0.0);
+  double p_prev = 0.0, slope_prev = 0.0;
+  const double dl = 1e-3;
+  for (int k = 0; k <= 900; ++k) {
+    const double l = 1.0 - k * dl;
+    const auto e = stretch(l, 1.0 / std::sqrt(l));
+    double s[3];
+    law.stress(e.data(), s);
+    const double p = l * s[0];
+    if (k > 0) {
+      const double slope = (p_prev - p) / dl;
+      EXPECT_GE(slope, 6.0 * kA * (1.0 - 1e-3)) << l;  // 6 A at lambda = 1
+      if (k > 1) {
+        EXPECT_GT(slope, slope_prev) << l;
+      }
+      slope_prev = slope;
+    }
+    p_prev = p;
+  }
 }
 
 }  // namespace

@@ -190,6 +190,46 @@ TEST(DeckFem, MatViscoelasticLongTimeAboveShortTimeRefused) {
   EXPECT_TRUE(contains(msg, "GI")) << msg;
 }
 
+TEST(DeckFem, MatMooneyRivlinRubberConstants) {
+  // Card 1 MID, RO, PR, A, B, REF; card 2 (SGL, SW, ST, LCID) blank; E = 6 (A + B).
+  const fem::Model m =
+      parse(with({"*MAT_MOONEY-RIVLIN_RUBBER", "4,1100,0.495,2e5,5e4", ",,,"}, replaced(11, "1,1,4"))).fem;
+  const fem::Material& r = m.materials[0];
+  EXPECT_EQ(r.kind, fem::MaterialKind::Rubber);
+  EXPECT_DOUBLE_EQ(r.density, 1100.0);
+  EXPECT_DOUBLE_EQ(r.poisson, 0.495);
+  EXPECT_DOUBLE_EQ(r.mooney_rivlin_a, 2e5);
+  EXPECT_DOUBLE_EQ(r.mooney_rivlin_b, 5e4);
+  EXPECT_DOUBLE_EQ(r.youngs, 6.0 * 2.5e5);
+  // The *MAT_027 name, titled, with no card 2.
+  const fem::Model t = parse(with({"*MAT_027_TITLE", "latex", "4,1100,0.5,2e5"}, replaced(11, "1,1,4"))).fem;
+  EXPECT_EQ(t.materials[0].kind, fem::MaterialKind::Rubber);
+  EXPECT_DOUBLE_EQ(t.materials[0].mooney_rivlin_b, 0.0);
+}
+
+TEST(DeckFem, MatMooneyRivlinRubberRefusesWhatItCannotDo) {
+  struct Case {
+    std::vector<std::string> cards;
+    const char* says;
+  };
+  const Case cases[] = {
+      {{"4,1100,0.3,2e5,5e4"}, "material 4: field PR must lie in [0.49, 0.5]"},
+      {{"4,1100,0.49,0,0"}, "material 4: field A and B must not both be zero"},
+      {{"4,1100,0.49,2e5,-1"}, "material 4: field B must not be negative"},
+      {{"4,1100,0.49,2e5,0,1"}, "field REF"},
+      {{"4,1100,0.49,2e5,0", "0.1,0.01,0.001,7"}, "field LCID"},
+      {{"4,-1,0.49,2e5,0"}, "material 4: field RO"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> block = {"*MAT_MOONEY-RIVLIN_RUBBER"};
+    block.insert(block.end(), c.cards.begin(), c.cards.end());
+    const Lines lines = with(block, replaced(11, "1,1,4"));
+    const std::string msg = error_of(lines);
+    EXPECT_TRUE(contains(msg, c.says)) << msg;
+    EXPECT_TRUE(contains(msg, "MAT_MOONEY-RIVLIN_RUBBER")) << msg;
+  }
+}
+
 TEST(DeckFem, NonPositiveModulusNamesTheMaterial) {
   Lines lines = with({"*MAT_RIGID", "2,7800,0,0.3"}, replaced(11, "1,1,2"));
   std::string msg = error_of(lines);

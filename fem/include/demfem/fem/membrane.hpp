@@ -6,8 +6,9 @@
 // integration point; quads: 2 x 2 Gauss points (full integration, no
 // hourglass control), each in the tangent plane of the reference surface (a
 // warped reference quad starts strain free). Materials (plane_stress.hpp):
-// *MAT_ELASTIC (St. Venant-Kirchhoff) and *MAT_VISCOELASTIC (elastic bulk,
-// shear relaxing from G0 to GI with BETA).
+// *MAT_ELASTIC (St. Venant-Kirchhoff), *MAT_VISCOELASTIC (elastic bulk,
+// shear relaxing from G0 to GI with BETA) and *MAT_MOONEY-RIVLIN_RUBBER
+// (incompressible rubber: latex).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -66,6 +67,7 @@ class MembraneBlock {
   double wave_speed_ = 0.0;           // plate wave speed of the (short-time) moduli
   ElasticPlaneStress elastic_;        // MaterialKind::Elastic
   ViscoelasticPlaneStress visco_;     // MaterialKind::Viscoelastic
+  RubberPlaneStress rubber_;          // MaterialKind::Rubber
   std::vector<uint32_t> tri_, quad_;  // element indices of the triangles, of the quads
   std::vector<uint32_t> slot_;        // [m] position of element k in tri_ or quad_
   std::vector<double> area0_;         // [m] reference area A0

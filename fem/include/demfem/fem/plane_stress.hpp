@@ -32,6 +32,44 @@ struct ElasticPlaneStress {
   double thickness_strain(const double e[3]) const { return -nu / (1.0 - nu) * (e[0] + e[1]); }
 };
 
+// *MAT_MOONEY-RIVLIN_RUBBER in a membrane: incompressible rubber,
+// W = A (I1 - 3) + B (I2 - 3). Incompressibility gives the thickness stretch
+// lambda3^2 = C33 = 1 / J^2 (J^2 = det C, C = I + 2 E in the plane) and, with
+// S33 = 0, eliminates the pressure: with adj C = [C22, -C12; -C12, C11]
+// (C^-1 = adj C / J^2),
+//   S = 2A (I - adj C / J^4) + 2B (adj C + I / J^2 - tr C adj C / J^4).
+// Small strain: shear modulus 2 (A + B), Young's modulus 6 (A + B), nu = 1/2.
+// Why a membrane of latex needs it: St. Venant-Kirchhoff's nominal stress in
+// compression peaks at a stretch of 1/sqrt(3) and falls back to zero, so a
+// squeezed element softens, takes all the squeeze and collapses; here the
+// resistance grows without bound as the area vanishes (uniaxial:
+// P = 2 (lambda - lambda^-2) (A + B / lambda), equibiaxial:
+// P = 2 (lambda - lambda^-5) (A + B lambda^2)).
+struct RubberPlaneStress {
+  double a2 = 0.0;  // 2 A
+  double b2 = 0.0;  // 2 B
+
+  RubberPlaneStress() = default;
+  RubberPlaneStress(double a, double b) : a2(2.0 * a), b2(2.0 * b) {}
+
+  void stress(const double e[3], double s[3]) const {
+    const double c11 = 1.0 + 2.0 * e[0], c22 = 1.0 + 2.0 * e[1], c12 = 2.0 * e[2];
+    const double inv_j2 = 1.0 / (c11 * c22 - c12 * c12);
+    const double inv_j4 = inv_j2 * inv_j2;
+    // S = ka I + kb adj C with
+    const double ka = a2 + b2 * inv_j2;
+    const double kb = b2 - (a2 + b2 * (c11 + c22)) * inv_j4;
+    s[0] = ka + kb * c22;
+    s[1] = ka + kb * c11;
+    s[2] = -kb * c12;
+  }
+  // E33 = (C33 - 1) / 2 = (1 / J^2 - 1) / 2.
+  static double thickness_strain(const double e[3]) {
+    const double c11 = 1.0 + 2.0 * e[0], c22 = 1.0 + 2.0 * e[1], c12 = 2.0 * e[2];
+    return 0.5 * (1.0 / (c11 * c22 - c12 * c12) - 1.0);
+  }
+};
+
 // The history of one integration point of *MAT_VISCOELASTIC: the hereditary
 // (relaxing) part q of the stress and the strain of the last step, both with
 // components 11, 22, 12, 33. Zero in the reference state.
