@@ -36,7 +36,8 @@ Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 void set_failure(ElementFailure& failure, int64_t id, double det_c) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
-                "element %lld: membrane collapsed or turned inside out (det C = %.3g, or not finite)",
+                "element %lld: membrane collapsed (its area vanished at an integration point: det C = %.3g, "
+                "or not finite)",
                 static_cast<long long>(id), det_c);
   failure.element = id;
   failure.message = buf;
@@ -108,7 +109,7 @@ bool triangle_forces(const ElementBlock& eb, const std::vector<uint32_t>& list, 
 template <class Law>
 bool quad_forces(const ElementBlock& eb, const std::vector<uint32_t>& list, const double* geo,
                  size_t first_point, const Law& law, const Vec3* x, const Vec3* v, Vec3* f, double& power,
-                 ElementFailure& failure) {
+                 int64_t& folded, ElementFailure& failure) {
   const size_t n = list.size();
   for (size_t i = 0; i < n; ++i) {
     const auto& nd = eb.node[list[i]];
@@ -116,18 +117,26 @@ bool quad_forces(const ElementBlock& eb, const std::vector<uint32_t>& list, cons
     const Vec3 d1 = x[nd[1]] - x0;
     const Vec3 d2 = x[nd[2]] - x0;
     const Vec3 d3 = x[nd[3]] - x0;
-    // The element's current normal (diagonals): each point must stay on its side.
-    const Vec3 ne = cross(d2, d3 - d1);
+    const Vec3 ne = cross(d2, d3 - d1);  // the element's normal (diagonals), to count folds
+    // A point whose own normal turns against the element's (diagonals) is a
+    // fold: a membrane has no bending stiffness and folds as a fabric does
+    // (a shortened triaxial membrane wrinkles into the pores between the
+    // grains), and its stress follows from C whichever side the fold lies, as
+    // a triangle's does. The fold needs the segment pressure that follows
+    // the bilinear surface (Structure::compute_forces): the diagonals' normal
+    // of a folded quad turns outward and inflated it. Only a point whose
+    // area vanishes stops the run.
     Vec3 fe[4];
     for (int g = 0; g < 4; ++g, geo += 9) {
       const Vec3 f1 = geo[1] * d1 + geo[2] * d2 + geo[3] * d3;
       const Vec3 f2 = geo[5] * d1 + geo[6] * d2 + geo[7] * d3;
       double det_c, s[3];
       const bool ok = point_stress(law, first_point + 4 * i + static_cast<size_t>(g), f1, f2, det_c, s);
-      if (!ok || !(dot(cross(f1, f2), ne) > 0.0)) {
+      if (!ok) {
         set_failure(failure, eb.id[list[i]], det_c);
         return false;
       }
+      folded += dot(cross(f1, f2), ne) > 0.0 ? 0 : 1;
       const double w = geo[8];
       const Vec3 p1 = (w * s[0]) * f1 + (w * s[2]) * f2;
       const Vec3 p2 = (w * s[2]) * f1 + (w * s[1]) * f2;
@@ -318,22 +327,24 @@ double MembraneBlock::stable_time_step(const Vec3* x) const {
 bool MembraneBlock::add_forces(const Vec3* x, const Vec3* v, double dt, Vec3* f, ForceTotals& totals,
                                ElementFailure& failure) {
   double power = 0.0;
+  int64_t folded = 0;
   bool ok;
   const size_t nt = tri_.size();
   if (mat_.kind == MaterialKind::Elastic) {
     const ElasticLaw law{elastic_};
     ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
-         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, failure);
+         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, folded, failure);
   } else if (mat_.kind == MaterialKind::Rubber) {
     const RubberLaw law{rubber_};
     ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
-         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, failure);
+         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, folded, failure);
   } else {
     const ViscoLaw law{visco_.step(dt), hist_.data(), s_last_.data()};
     ok = triangle_forces(e_, tri_, tri_geo_.data(), law, x, v, f, power, failure) &&
-         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, failure);
+         quad_forces(e_, quad_, quad_geo_.data(), nt, law, x, v, f, power, folded, failure);
   }
   totals.internal_power += power;
+  totals.folded_points += folded;
   return ok;
 }
 

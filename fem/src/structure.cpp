@@ -6,6 +6,8 @@
 #include <sstream>
 #include <type_traits>
 
+#include "demfem/fem/segment_pressure.hpp"
+
 namespace demfem::fem {
 namespace {
 
@@ -264,13 +266,16 @@ Status Structure::step() {
     else
       return dot(impulse, before * q_old + after * q_new);
   };
-  // The velocities before the kick, for the reactions of prescribed motion.
-  if (!model_.motions.empty()) {
-    v_before_.assign(v_.begin(), v_.end());
-    w_before_.assign(w_.begin(), w_.end());
+  // The prescribed nodal components before the kick, for their reactions
+  // (only those: copying every node's velocity each step cost more than
+  // the kick of a large membrane).
+  q_before_.resize(model_.motions.size());
+  for (size_t m = 0; m < model_.motions.size(); ++m) {
+    const PrescribedMotion& pm = model_.motions[m];
+    if (pm.rigid_part >= 0) continue;
+    const size_t i = static_cast<size_t>(pm.node);
+    q_before_[m] = (dof_rotation(pm.dof) ? w_[i] : v_[i])[dof_axis(pm.dof)];
   }
-  auto v_old_of = [&](size_t i) { return v_before_[i]; };
-  auto w_old_of = [&](size_t i) { return w_before_[i]; };
   for (size_t i = 0; i < n; ++i) {
     if (body_of_node_[i] >= 0 || inv_mass_[i] == 0.0) continue;
     const Vec3 v_old = v_[i];
@@ -309,7 +314,7 @@ Status Structure::step() {
     const double m = dof_rotation(pm.dof) ? rot_inertia_[i] : mass_[i];
     const double target = pm.servo ? servo_velocity_[static_cast<size_t>(&pm - model_.motions.data())]
                                    : prescribed_velocity(loading_, pm, t, kick, dt_, q);
-    const double q_old = dof_rotation(pm.dof) ? w_old_of(i)[k] : v_old_of(i)[k];
+    const double q_old = q_before_[static_cast<size_t>(&pm - model_.motions.data())];
     constraint_work += reaction_work(m * (target - q), q_old, target);
     q = target;
   }
@@ -404,12 +409,12 @@ Status Structure::compute_forces() {
     const double p = s.scale * curve_value(loading_, s.curve, t - s.arrival);
     const Vec3 &x1 = x_[static_cast<size_t>(s.node[0])], &x2 = x_[static_cast<size_t>(s.node[1])],
                &x3 = x_[static_cast<size_t>(s.node[2])], &x4 = x_[static_cast<size_t>(s.node[3])];
+    // The follower load, conservative however the segment warps (segment_pressure.hpp).
     const bool tri = s.node[2] == s.node[3];
-    // Area vector of the deformed segment: the pressure follows the surface.
-    const Vec3 area = tri ? 0.5 * cross(x2 - x1, x3 - x1) : 0.5 * cross(x3 - x1, x4 - x2);
-    const Vec3 share = (-p / (tri ? 3.0 : 4.0)) * area;
+    Vec3 f[4];
+    add_segment_pressure(x1, x2, x3, x4, tri, p, f);
     for (int a = 0; a < (tri ? 3 : 4); ++a)
-      fext_[static_cast<size_t>(s.node[static_cast<size_t>(a)])] += share;
+      fext_[static_cast<size_t>(s.node[static_cast<size_t>(a)])] += f[a];
   }
   ForceTotals totals;
   ElementFailure failure;
@@ -420,6 +425,8 @@ Status Structure::compute_forces() {
     if (!b.add_forces(x_.data(), v_.data(), w_.data(), dt_, fint_.data(), mint_.data(), totals, failure))
       return fail(Status::InvertedElement, failure.message);
   if (started_) work_.hourglass -= dt_ * totals.hourglass_power;
+  folded_points_ = totals.folded_points;
+  most_folded_points_ = std::max(most_folded_points_, folded_points_);
   return Status::Ok;
 }
 

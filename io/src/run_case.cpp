@@ -137,6 +137,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
   auto t_report = t_start;
   double particle_steps = 0.0;
   world::OutputsDue last = everything;  // what the last write of the run wrote
+  bool fold_noted = false;
   try {
     while (!world->finished()) {
       particle_steps += static_cast<double>(sim->size());
@@ -146,6 +147,14 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
         sum.message = world->last_error();
         break;
       }
+      if (opt.log && !fold_noted)
+        if (const fem::Structure* fe = world->fem(); fe && fe->folded_points() > 0) {
+          fold_noted = true;
+          std::fprintf(opt.log,
+                       "demfem: note: a membrane folded at t = %.6g (%lld integration points; a membrane "
+                       "folds as a fabric does: summary.json fe_folded_points gives the most)\n",
+                       world->time(), static_cast<long long>(fe->folded_points()));
+        }
       last = world->outputs_due();
       if (last.any()) write_outputs(last);
       if (opt.progress_interval > 0.0 && seconds_since(t_report) >= opt.progress_interval) {
@@ -159,6 +168,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     sum.seconds_dem = world->phase_seconds().dem;
     sum.seconds_fe = world->phase_seconds().fe;
     sum.seconds_coupling = world->phase_seconds().coupling;
+    if (const fem::Structure* fe = world->fem()) sum.fe_folded_points = fe->most_folded_points();
     // The final state is always written; after a failure too where it is
     // still finite (the guard stopped it: what it shows is the cause), else
     // the last finite one is the one written at its interval.

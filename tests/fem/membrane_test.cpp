@@ -569,7 +569,7 @@ TEST(MembraneInput, BadElementsAndMaterialsAreRejectedByElement) {
   EXPECT_NO_THROW(MembraneBlock(block(good), viscoelastic(), x0.data()));
 }
 
-TEST(MembraneInput, CollapsedOrInvertedElementStopsTheRunNamingIt) {
+TEST(MembraneInput, CollapsedElementStopsTheRunNamingItAndAFoldGoesOn) {
   const std::vector<Vec3> x0 = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}};
   MembraneBlock b(block({{0, 1, 2, 3}, {1, 4, 5, 5}}, 11), elastic(), x0.data());
   std::vector<Vec3> v(6);
@@ -585,22 +585,37 @@ TEST(MembraneInput, CollapsedOrInvertedElementStopsTheRunNamingIt) {
   EXPECT_FALSE(run(x, failure));
   EXPECT_EQ(failure.element, 12);
   EXPECT_NE(failure.message.find("element 12"), std::string::npos) << failure.message;
-  // The quad's corner 2 pushed through the diagonal 1-3 (turned inside out there).
+  // The quad's corner 2 pushed through the diagonal 1-3: a fold, which a
+  // membrane may make (no bending stiffness); its forces push the corner
+  // back out.
   x = x0;
   x[2] = {0.3, 0.3, 0.0};
   failure = {};
-  EXPECT_FALSE(run(x, failure));
-  EXPECT_EQ(failure.element, 11);
-  EXPECT_NE(failure.message.find("element 11"), std::string::npos) << failure.message;
+  {
+    std::vector<Vec3> f(6);
+    ForceTotals totals;
+    EXPECT_TRUE(b.add_forces(x.data(), v.data(), 1e-6, f.data(), totals, failure)) << failure.message;
+    EXPECT_GT(f[2].x, 0.0);
+    EXPECT_GT(f[2].y, 0.0);
+    // Counted: the point nearest the corner (at least) turned over.
+    EXPECT_GE(totals.folded_points, 1);
+    EXPECT_LE(totals.folded_points, 4);
+  }
   // A non-finite position.
   x = x0;
   x[4].x = std::nan("");
   failure = {};
   EXPECT_FALSE(run(x, failure));
   EXPECT_EQ(failure.element, 12);
-  // And the undeformed block runs.
+  // And the undeformed block runs, nothing folded.
   failure = {};
   EXPECT_TRUE(run(x0, failure));
+  {
+    std::vector<Vec3> f(6);
+    ForceTotals totals;
+    EXPECT_TRUE(b.add_forces(x0.data(), v.data(), 1e-6, f.data(), totals, failure));
+    EXPECT_EQ(totals.folded_points, 0);
+  }
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct ElementBlock {
 struct ForceTotals {
   double internal_power = 0.0;   // of the internal forces (hourglass included)
   double hourglass_power = 0.0;  // of the hourglass forces alone
+  int64_t folded_points = 0;     // membrane quad points turned against their element's normal (folds)
 };
 
 // Why a kernel stopped (an inverted or degenerate element during the run):

@@ -39,11 +39,12 @@ class MembraneBlock {
   // f; v are the velocities at t + dt/2 (for the power in totals:
   // internal_power += sum f . v of the forces added). Each call advances the
   // viscoelastic history by dt (dt = 0: an instantaneous, short-time
-  // response). Returns false, with `failure` set, on an element with an
-  // integration point whose area has collapsed (det C <= 1e-12) or, in a
-  // quad, turned against the element's current normal (diagonal cross
-  // product), or with a result that is not finite; then f is partly updated
-  // and the run must stop. Never throws; allocates only for the failure message.
+  // response). A folded element (a point turned against the element's
+  // normal, as a fabric folds) goes on. Returns false, with `failure` set, on
+  // an element with an integration point whose area has collapsed
+  // (det C <= 1e-12), or with a result that is not finite; then f is partly
+  // updated and the run must stop. Never throws; allocates only for the
+  // failure message.
   bool add_forces(const Vec3* x, const Vec3* v, double dt, Vec3* f, ForceTotals& totals,
                   ElementFailure& failure);
 

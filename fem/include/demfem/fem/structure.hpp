@@ -61,6 +61,11 @@ class Structure {
 
   double time() const { return time_; }
   int64_t steps() const { return steps_; }
+  // Membrane quad integration points folded (turned against their element's
+  // normal: a membrane folds as a fabric does) at the last force
+  // computation, and the most at any step of the run.
+  int64_t folded_points() const { return folded_points_; }
+  int64_t most_folded_points() const { return most_folded_points_; }
   const Loading& loading() const { return loading_; }
   const Model& model() const { return model_; }
   size_t nodes() const { return x_.size(); }
@@ -155,12 +160,13 @@ class Structure {
   std::vector<double> mass_, inv_mass_, rot_inertia_, inv_rot_inertia_;
   std::vector<double> body_contact_inv_mass_;  // [n] for nodes of rigid bodies (contact_inverse_mass)
   std::vector<unsigned> fixed_;                // [n] constraint bits
-  std::vector<Vec3> v_before_, w_before_;      // [n] scratch: velocities before the kick (prescribed motion)
-  std::vector<double> servo_velocity_;         // [motions] of the servo motions
-  Vec3 gravity_;                               // body acceleration of the last force evaluation
+  std::vector<double> q_before_;        // [motions] scratch: a nodal motion's component before the kick
+  std::vector<double> servo_velocity_;  // [motions] of the servo motions
+  Vec3 gravity_;                        // body acceleration of the last force evaluation
   double dt_ = 0.0;
   double time_ = 0.0;
   int64_t steps_ = 0;
+  int64_t folded_points_ = 0, most_folded_points_ = 0;
   bool started_ = false;
   bool locked_ = false;
   std::string error_;
