@@ -125,18 +125,34 @@ def ring(mesh, c, radius, z, faces_at=True):
 
 
 def disc(mesh, c, pid, z, outer, up):
-    """A platen: a centre node and rings out to the nodes `outer`; normals +z if `up`."""
-    rings = max(2, c.nt // 8)
-    centre = mesh.node(0.0, 0.0, z)
-    layers = [ring(mesh, c, c.R * (i + 1) / rings, z, False) for i in range(rings - 1)] + [outer]
+    """A platen: the nodes `outer` (the membrane's ring) and, inward, rings of
+    half as many nodes each (while the count stays even and at least 8), a
+    band of three triangles per outer pair between them, and a fan to a centre
+    node; normals +z if `up`. A rigid flat disc needs no fine elements: each
+    ring's radial step is its outer neighbour's spacing, so the elements are
+    about as wide as long and a grain on the platen meets a few, not the
+    hundred slivers of a fan of the membrane's nodes."""
     def face(n):
         return n if up else list(reversed(n))
-    for k in range(c.nt):
-        k1 = (k + 1) % c.nt
-        a = face([centre, layers[0][k], layers[0][k1]])
+    ring_, r = outer, c.R
+    while len(ring_) % 2 == 0 and len(ring_) // 2 >= 8:
+        n = len(ring_) // 2
+        r -= 2.0 * math.pi * r / n
+        if r <= 0.25 * c.R:
+            break
+        inner = [mesh.node(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n), z)
+                 for k in range(n)]
+        for k in range(n):
+            i0, i1 = inner[k], inner[(k + 1) % n]
+            o0, o1, o2 = ring_[2 * k], ring_[2 * k + 1], ring_[(2 * k + 2) % len(ring_)]
+            for t in ([i0, o0, o1], [i0, o1, i1], [i1, o1, o2]):
+                a = face(t)
+                mesh.shell(pid, a + [a[2]])
+        ring_ = inner
+    centre = mesh.node(0.0, 0.0, z)
+    for k in range(len(ring_)):
+        a = face([centre, ring_[k], ring_[(k + 1) % len(ring_)]])
         mesh.shell(pid, a + [a[2]])
-        for i in range(rings - 1):
-            mesh.shell(pid, face([layers[i][k], layers[i + 1][k], layers[i + 1][k1], layers[i][k1]]))
 
 
 def tube(mesh, c, pid, radius, rings_):
@@ -229,15 +245,25 @@ def test_deck(c, kpa, loose=False, membrane_scale=1.0):
     mesh = Mesh(first_node=1000001)
     # Normals out of the specimen on all its faces: a closed, oriented
     # surface whose volume *DEMFEM_MEASURE_VOLUME measures.
-    bottom_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, -PLATEN_T / 2)
-    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, False)
-    top_ring = ring(mesh, c, c.R + MEMBRANE_T / 2, c.H + PLATEN_T / 2)
-    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, True)
-    # The membrane from ring to ring, its inner face at R, its end rings the platens' own nodes.
+    # Each platen: its disc (mid-plane half a thickness out, contact face at
+    # z = 0 or H) and a band of its own up its side to a collar ring level
+    # with that face. The membrane runs from collar to collar, its inner face
+    # at R: below the specimen's edge the platen's side holds it (as the
+    # platen's side and O-ring hold a real one); hinged at the platen's
+    # mid-plane instead, its first row swung in under the cell pressure,
+    # past the platen's edge and folded.
     rm = c.R + MEMBRANE_T / 2
-    middle = [ring(mesh, c, rm, -PLATEN_T / 2 + (c.H + PLATEN_T) * j / c.nz) for j in range(1, c.nz)]
+    bottom_ring = ring(mesh, c, rm, -PLATEN_T / 2)
+    disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, False)
+    bottom_collar = ring(mesh, c, rm, 0.0)
+    tube(mesh, c, BOTTOM, rm, [bottom_ring, bottom_collar])
+    top_ring = ring(mesh, c, rm, c.H + PLATEN_T / 2)
+    disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, True)
+    top_collar = ring(mesh, c, rm, c.H)
+    tube(mesh, c, TOP, rm, [top_collar, top_ring])
+    middle = [ring(mesh, c, rm, c.H * j / c.nz) for j in range(1, c.nz)]
     membrane_start = mesh.next_shell
-    tube(mesh, c, MEMBRANE, rm, [bottom_ring] + middle + [top_ring])
+    tube(mesh, c, MEMBRANE, rm, [bottom_collar] + middle + [top_collar])
     membrane_shells = mesh.shells[membrane_start - 1:]
     t_cons = c.consolidation
     t_shear = c.strain / c.strain_rate

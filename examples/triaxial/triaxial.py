@@ -78,7 +78,9 @@ def build(out_dir, d, rho, section, t0=0.0):
     z0 = rb[times[0]]["z"]
     v0 = vol[times[0]]["inner_volume"]
     # The height there: the top platen's contact face (half its 1 mm
-    # thickness below its centre) above the bottom one's (z = 0, the decks').
+    # thickness below its disc's mid-plane) above the bottom one's (z = 0, the
+    # decks'). rbdout gives the platen's centre of mass, which the band up its
+    # side puts 0.01 mm below the disc's mid-plane: 0.02 % of the height.
     h0 = z0 - 0.5e-3
     out = []
     prev = None
