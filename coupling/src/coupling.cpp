@@ -165,12 +165,11 @@ void DeSurfaceCoupling::refresh_coupled(const Particles& p) {
   radius_.resize(coupled_.size());
 }
 
-bool DeSurfaceCoupling::within_reach(size_t k, uint32_t sg, const std::vector<Vec3>& x) const {
+double DeSurfaceCoupling::gap(size_t k, uint32_t sg, const std::vector<Vec3>& x) const {
   const std::array<int32_t, 4>& nd = seg_node_[sg];
   const std::array<Vec3, 4> xs{x[static_cast<size_t>(nd[0])], x[static_cast<size_t>(nd[1])],
                                x[static_cast<size_t>(nd[2])], x[static_cast<size_t>(nd[3])]};
-  return closest_point_segment(centre_[k], xs, nd[2] == nd[3]).distance <
-         radius_[k] + seg_half_t_[sg] + margin_;
+  return closest_point_segment(centre_[k], xs, nd[2] == nd[3]).distance - (radius_[k] + seg_half_t_[sg]);
 }
 
 void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structure& fem,
@@ -179,6 +178,7 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   refresh_coupled(p);
   remapped_.start.assign(coupled_.size() + 1, 0);
   remapped_.segment.clear();
+  remapped_clear_.clear();
   fresh_.clear();
   for (size_t k = 0; k < coupled_.size(); ++k) {
     remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
@@ -189,12 +189,15 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
       const size_t j = static_cast<size_t>(it - old_coupled_.begin());
       remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[j],
                                cand_.segment.begin() + cand_.start[j + 1]);
+      remapped_clear_.insert(remapped_clear_.end(), cand_clear_.begin() + cand_.start[j],
+                             cand_clear_.begin() + cand_.start[j + 1]);
     } else {
       fresh_.push_back(static_cast<uint32_t>(k));  // injected (or newly coupled): its own search below
     }
   }
   remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
   std::swap(cand_, remapped_);
+  std::swap(cand_clear_, remapped_clear_);
   for (size_t k = 0; k < coupled_.size(); ++k) {
     centre_[k] = p.x[coupled_[k]];
     radius_[k] = p.radius[coupled_[k]];
@@ -213,20 +216,28 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   // Merge: rebuild the rows with the fresh spheres' pruned candidates in place.
   remapped_.start.assign(coupled_.size() + 1, 0);
   remapped_.segment.clear();
+  remapped_clear_.clear();
+  const double now = moved();
   size_t f = 0;
   for (size_t k = 0; k < coupled_.size(); ++k) {
     remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
     if (f < fresh_.size() && fresh_[f] == k) {
       for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q)
-        if (within_reach(k, fresh_cand_.segment[q], x)) remapped_.segment.push_back(fresh_cand_.segment[q]);
+        if (const double g = gap(k, fresh_cand_.segment[q], x); g < margin_) {
+          remapped_.segment.push_back(fresh_cand_.segment[q]);
+          remapped_clear_.push_back(now + g);
+        }
       ++f;
     } else {
       remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[k],
                                cand_.segment.begin() + cand_.start[k + 1]);
+      remapped_clear_.insert(remapped_clear_.end(), cand_clear_.begin() + cand_.start[k],
+                             cand_clear_.begin() + cand_.start[k + 1]);
     }
   }
   remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
   std::swap(cand_, remapped_);
+  std::swap(cand_clear_, remapped_clear_);
 }
 
 void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
@@ -257,16 +268,22 @@ void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
   // dozen whose boxes overlap.
   // The pruned list is written over the front of the same array (it never
   // overtakes the reading position).
+  // Each kept candidate's gap starts its clearance (moved() is 0 from here).
   size_t kept = 0;
   std::vector<uint32_t>& seg = cand_.segment;
+  cand_clear_.resize(seg.size());
   for (size_t k = 0; k < coupled_.size(); ++k) {
     const uint32_t first = cand_.start[k], last = cand_.start[k + 1];
     cand_.start[k] = static_cast<uint32_t>(kept);
     for (uint32_t c = first; c < last; ++c)
-      if (within_reach(k, seg[c], x)) seg[kept++] = seg[c];
+      if (const double g = gap(k, seg[c], x); g < margin_) {
+        cand_clear_[kept] = g;
+        seg[kept++] = seg[c];
+      }
   }
   cand_.start[coupled_.size()] = static_cast<uint32_t>(kept);
   seg.resize(kept);
+  cand_clear_.resize(kept);
   moved_spheres_ = moved_nodes_ = 0.0;
   steps_since_search_ = 0;
   ++searches_;

@@ -113,7 +113,10 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
 bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, const std::vector<Vec3>& xn) {
   scratch_.clear();
   scratch_seg_.clear();
+  const double now = moved();
   for (uint32_t c = cand_.start[k]; c < cand_.start[k + 1]; ++c) {
+    // Still clear: its gap at the last exact distance exceeds all motion since.
+    if (now < cand_clear_[c]) continue;
     const uint32_t s = cand_.segment[c];
     const std::array<int32_t, 4>& nd = seg_node_[s];
     const std::array<Vec3, 4> xs{xn[static_cast<size_t>(nd[0])], xn[static_cast<size_t>(nd[1])],
@@ -137,7 +140,10 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
                        triangle_beyond(xc, xs[0], xs[2], xs[3], reach))
       continue;
     const ClosestPoint cp = closest_point_segment(xc, xs, triangle);
-    if (cp.distance >= reach) continue;
+    if (cp.distance >= reach) {
+      cand_clear_[c] = now + (cp.distance - reach);  // clear again until the motion closes this gap
+      continue;
+    }
     scratch_.push_back(cp);
     scratch_seg_.push_back(s);
   }

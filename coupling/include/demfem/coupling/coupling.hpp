@@ -163,9 +163,13 @@ class DeSurfaceCoupling {
   // the new local indices and searches only for the spheres that are new.
   void remap_candidates(const Particles& p, const fem::Structure& fem, const std::vector<uint32_t>& map,
                         size_t old_size);
-  // Whether segment sg passes within reach + margin of coupled sphere k's
-  // centre (the exact distance, centre_ and radius_ current).
-  bool within_reach(size_t k, uint32_t sg, const std::vector<Vec3>& x) const;
+  // The gap between coupled sphere k (centre_ and radius_ current) and
+  // segment sg: the exact distance less the contact reach (radius + half
+  // thickness); negative when they touch.
+  double gap(size_t k, uint32_t sg, const std::vector<Vec3>& x) const;
+  // The displacement bound since the last search: no sphere and no surface
+  // point has closed a gap by more.
+  double moved() const { return moved_spheres_ + moved_nodes_; }
   bool coupled(const Particles& p, size_t i) const;  // by its part or its id
 
   CouplingDefinition def_;
@@ -204,6 +208,11 @@ class DeSurfaceCoupling {
   int64_t seen_layout_ = -1;
   // Broad phase state.
   Candidates cand_;  // by position in coupled_
+  // [pairs of cand_] moved() below which candidate c cannot be within reach
+  // (the moved() of its last exact distance plus its gap then): the steps
+  // between searches test only the candidates that may touch, most of a
+  // quasi-static run's candidates are skipped without a look at their nodes.
+  std::vector<double> cand_clear_;
   std::vector<Box> boxes_;
   std::vector<Vec3> centre_;  // scratch [coupled]
   std::vector<double> radius_;
@@ -218,6 +227,7 @@ class DeSurfaceCoupling {
   std::vector<uint32_t> order_, accepted_;
   std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
   Candidates remapped_, fresh_cand_;
+  std::vector<double> remapped_clear_;
   int64_t contacts_ = 0;
   std::vector<Reaction> reactions_;  // of the last call
   std::vector<PointContact> point_contacts_;
