@@ -101,6 +101,7 @@ def rigid_part(pid, mid, secid, title, fixed):
 class Mesh:
     def __init__(self, first_node=1):
         self.nodes, self.shells = [], []
+        self.thick = []  # (element card, thickness card): *ELEMENT_SHELL_THICKNESS
         self.next_node, self.next_shell = first_node, 1
 
     def node(self, x, y, z):
@@ -109,11 +110,24 @@ class Mesh:
         self.next_node += 1
         return k
 
-    def shell(self, pid, n):
+    def shell(self, pid, n, thickness=None):
+        """An element; with `thickness`, its own (else its section's)."""
         k = self.next_shell
-        self.shells.append(f"{k},{pid}," + ",".join(str(a) for a in n))
+        card = f"{k},{pid}," + ",".join(str(a) for a in n)
+        if thickness is None:
+            self.shells.append(card)
+        else:
+            self.thick.append((card, ",".join([f"{thickness:.9g}"] * 4)))
         self.next_shell += 1
         return k
+
+    def cards(self):
+        out = ["*NODE"] + self.nodes + ["*ELEMENT_SHELL"] + self.shells
+        if self.thick:
+            out.append("*ELEMENT_SHELL_THICKNESS")
+            for card, t in self.thick:
+                out += [card, t]
+        return out
 
 
 def ring(mesh, c, radius, z, faces_at=True):
@@ -155,12 +169,12 @@ def disc(mesh, c, pid, z, outer, up):
         mesh.shell(pid, a + [a[2]])
 
 
-def tube(mesh, c, pid, radius, rings_):
+def tube(mesh, c, pid, radius, rings_, thickness=None):
     """Quads between consecutive node rings, normals outward."""
     for j in range(len(rings_) - 1):
         for k in range(c.nt):
             k1 = (k + 1) % c.nt
-            mesh.shell(pid, [rings_[j][k], rings_[j][k1], rings_[j + 1][k1], rings_[j + 1][k]])
+            mesh.shell(pid, [rings_[j][k], rings_[j][k1], rings_[j + 1][k1], rings_[j + 1][k]], thickness)
 
 
 def coupling(surfid, frics, title, sfp=1.0):
@@ -226,7 +240,7 @@ def prep_deck(c, loose=False):
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen", True)
     lines += rigid_part(MOULD, 13, 13, "mould", True)
-    lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
+    lines += mesh.cards()
     for pid, title in ((BOTTOM, "grains-bottom"), (TOP, "grains-top"), (MOULD, "grains-mould")):
         lines += coupling(pid, 0.0, title)
     lines += region(c, around=False)
@@ -254,20 +268,22 @@ def test_deck(c, kpa, loose=False, membrane_scale=1.0):
     # at R: below the specimen's edge the platen's side holds it (as the
     # platen's side and O-ring hold a real one); hinged at the platen's
     # mid-plane instead, its first row swung in under the cell pressure,
-    # past the platen's edge and folded.
+    # past the platen's edge and folded. The band is as thin as the membrane
+    # (*ELEMENT_SHELL_THICKNESS): with the platen's 1 mm its rim, a contact
+    # surface half a millimetre round, reached into the specimen's corner.
     rm = c.R + MEMBRANE_T / 2
     bottom_ring = ring(mesh, c, rm, -PLATEN_T / 2)
     disc(mesh, c, BOTTOM, -PLATEN_T / 2, bottom_ring, False)
     bottom_collar = ring(mesh, c, rm, 0.0)
-    tube(mesh, c, BOTTOM, rm, [bottom_ring, bottom_collar])
+    tube(mesh, c, BOTTOM, rm, [bottom_ring, bottom_collar], MEMBRANE_T)
     top_ring = ring(mesh, c, rm, c.H + PLATEN_T / 2)
     disc(mesh, c, TOP, c.H + PLATEN_T / 2, top_ring, True)
     top_collar = ring(mesh, c, rm, c.H)
-    tube(mesh, c, TOP, rm, [top_collar, top_ring])
+    tube(mesh, c, TOP, rm, [top_collar, top_ring], MEMBRANE_T)
     middle = [ring(mesh, c, rm, c.H * j / c.nz) for j in range(1, c.nz)]
-    membrane_start = mesh.next_shell
+    membrane_start = len(mesh.shells)
     tube(mesh, c, MEMBRANE, rm, [bottom_collar] + middle + [top_collar])
-    membrane_shells = mesh.shells[membrane_start - 1:]
+    membrane_shells = mesh.shells[membrane_start:]
     t_cons = c.consolidation
     t_shear = c.strain / c.strain_rate
     end = t_cons + t_shear
@@ -284,7 +300,7 @@ def test_deck(c, kpa, loose=False, membrane_scale=1.0):
               f"{MEMBRANE_E * membrane_scale:.9g},{MEMBRANE_NU}",
               "*SECTION_SHELL", "12,9", f"{MEMBRANE_T}",
               "*PART", "membrane", f"{MEMBRANE},12,12"]
-    lines += ["*NODE"] + mesh.nodes + ["*ELEMENT_SHELL"] + mesh.shells
+    lines += mesh.cards()
     # The membrane's own waves (it carries no damping of its own) damped by
     # mass-proportional damping of the FE nodes, D = 20 / t_consolidation:
     # the platens are fixed or servo-driven, so it acts on the membrane alone.

@@ -5,11 +5,10 @@
 # reads (`ctest -R triaxial.small.mohr_coulomb` brings its runs along).
 #
 #   triaxial.small.*  the small specimen (900 spheres): in the default run,
-#                     about 9 minutes of one core in all
-#   triaxial.full.*   the full one (9000 spheres, to 20 % strain), with the
-#                     Mohr-Coulomb envelope and the critical state besides:
-#                     label `long`, left out of scripts/test.sh; about 75
-#                     minutes of one core (40 on two):  ctest -L long -j 2
+#                     about 6 minutes of one core in all
+#   triaxial.full.*   the full one (9000 spheres, to 20 % strain): label
+#                     `long`, left out of scripts/test.sh; about an hour
+#                     of one core (35 minutes on two):  ctest -L long -j 2
 #
 # Each step is a GoogleTest test of demfem_triaxial_tests picked by
 # --gtest_filter; the environment names the variant, the working folder and
@@ -85,12 +84,6 @@ foreach(variant small full)
   triaxial_step(${variant} dense_and_loose Checks.DenseDilatesLooseContracts NEEDS run_100 run_loose_100)
   triaxial_step(${variant} membrane_correction Checks.MembraneCorrection NEEDS run_100 run_100_stiff)
   triaxial_step(${variant} plots Checks.ExampleWritesItsPlots NEEDS run_50 run_100 run_200)
-  # The failure envelope and the critical state need the full specimen: the
-  # small one, 9 grains across, scatters its peak angles by 1.4 degrees and
-  # its envelope's cohesion to -3.3 kPa, and its dense and loose stress
-  # ratios still part at 20 % (docs/validation.md).
-  if(variant STREQUAL "full")
-    triaxial_step(${variant} mohr_coulomb Checks.MohrCoulomb NEEDS run_50 run_100 run_200)
-    triaxial_step(${variant} critical_state Checks.CriticalState NEEDS run_100 run_loose_100)
-  endif()
+  triaxial_step(${variant} mohr_coulomb Checks.MohrCoulomb NEEDS run_50 run_100 run_200)
+  triaxial_step(${variant} critical_state Checks.CriticalState NEEDS run_100 run_loose_100)
 endforeach()
