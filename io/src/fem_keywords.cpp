@@ -307,19 +307,27 @@ void FemKeywords::add_material(const MaterialCard& mc) {
   materials_.push_back(mc);
 }
 
-void FemKeywords::rigid(const KeywordBlock& b, bool titled) {
+CardFields FemKeywords::material_card(const KeywordBlock& b, bool titled, size_t cards, const Layout& layout,
+                                      fem::MaterialKind kind, MaterialCard& mc) {
   const size_t first = titled ? 1 : 0;
   need_cards(b, first + 1);
-  if (b.cards.size() > first + 3) fail(at(b, b.cards[first + 3].line), "unexpected extra card");
-  const Where w = at(b, b.cards[first].line);
-  const CardFields f(b.cards[first], kRigid1, w);
-  MaterialCard mc{{}, w};
+  if (b.cards.size() > first + cards) fail(at(b, b.cards[first + cards].line), "unexpected extra card");
+  mc.where = at(b, b.cards[first].line);
+  CardFields f(b.cards[first], layout, mc.where);
+  mc.m.kind = kind;
+  mc.m.id = f.integer(0, 0);
+  if (mc.m.id <= 0) fail(mc.where, "field MID must be a positive material id");
+  mc.m.density = f.real(1, 0.0);
+  return f;
+}
+
+void FemKeywords::rigid(const KeywordBlock& b, bool titled) {
+  const size_t first = titled ? 1 : 0;
+  MaterialCard mc;
+  const CardFields f = material_card(b, titled, 3, kRigid1, fem::MaterialKind::Rigid, mc);
+  const Where& w = mc.where;
   fem::Material& m = mc.m;
-  m.kind = fem::MaterialKind::Rigid;
-  m.id = f.integer(0, 0);
-  if (m.id <= 0) fail(w, "field MID must be a positive material id");
   const std::string mat = "material " + str(m.id) + ": ";
-  m.density = f.real(1, 0.0);
   m.youngs = f.real(2, 0.0);
   m.poisson = f.real(3, 0.0);
   if (FieldCheck e = m.check()) fail(w, mat + "field " + e->field + " " + e->rule);
@@ -342,23 +350,15 @@ void FemKeywords::rigid(const KeywordBlock& b, bool titled) {
 }
 
 void FemKeywords::viscoelastic(const KeywordBlock& b, bool titled) {
-  const size_t first = titled ? 1 : 0;
-  need_cards(b, first + 1);
-  if (b.cards.size() > first + 1) fail(at(b, b.cards[first + 1].line), "unexpected extra card");
-  const Where w = at(b, b.cards[first].line);
-  const CardFields f(b.cards[first], kVisco, w);
-  MaterialCard mc{{}, w};
+  MaterialCard mc;
+  const CardFields f = material_card(b, titled, 1, kVisco, fem::MaterialKind::Viscoelastic, mc);
   fem::Material& m = mc.m;
-  m.kind = fem::MaterialKind::Viscoelastic;
-  m.id = f.integer(0, 0);
-  if (m.id <= 0) fail(w, "field MID must be a positive material id");
   const std::string mat = "material " + str(m.id) + ": ";
-  m.density = f.real(1, 0.0);
   m.bulk = f.real(2, 0.0);
   m.g0 = f.real(3, 0.0);
   m.gi = f.real(4, 0.0);
   m.beta = f.real(5, 0.0);
-  if (FieldCheck e = m.check()) fail(w, mat + "field " + e->field + " " + e->rule);
+  if (FieldCheck e = m.check()) fail(mc.where, mat + "field " + e->field + " " + e->rule);
   const fem::Material::Moduli e0 = fem::Material::from_bulk_shear(m.bulk, m.g0);
   m.youngs = e0.youngs;
   m.poisson = e0.poisson;
@@ -369,17 +369,11 @@ void FemKeywords::viscoelastic(const KeywordBlock& b, bool titled) {
 // ST, LCID: LS-DYNA's fit of A and B to a uniaxial test) may be given blank.
 void FemKeywords::rubber(const KeywordBlock& b, bool titled) {
   const size_t first = titled ? 1 : 0;
-  need_cards(b, first + 1);
-  if (b.cards.size() > first + 2) fail(at(b, b.cards[first + 2].line), "unexpected extra card");
-  const Where w = at(b, b.cards[first].line);
-  const CardFields f(b.cards[first], kRubber1, w);
-  MaterialCard mc{{}, w};
+  MaterialCard mc;
+  const CardFields f = material_card(b, titled, 2, kRubber1, fem::MaterialKind::Rubber, mc);
+  const Where& w = mc.where;
   fem::Material& m = mc.m;
-  m.kind = fem::MaterialKind::Rubber;
-  m.id = f.integer(0, 0);
-  if (m.id <= 0) fail(w, "field MID must be a positive material id");
   const std::string mat = "material " + str(m.id) + ": ";
-  m.density = f.real(1, 0.0);
   m.poisson = f.real(2, 0.0);
   m.mooney_rivlin_a = f.real(3, 0.0);
   m.mooney_rivlin_b = f.real(4, 0.0);

@@ -182,6 +182,11 @@ class FemKeywords : public KeywordFamily {
   void thickness_card(const KeywordBlock& b, const Card& c);
   void section(const KeywordBlock& b, bool titled);
   void hourglass(const KeywordBlock& b, bool titled);
+  // Card 1 of a material keyword (after its title card with _TITLE) that
+  // takes at most `cards` cards: MID must be a positive id, RO is field 1.
+  // Sets mc's kind, MID, RO and where; returns the card's fields.
+  CardFields material_card(const KeywordBlock& b, bool titled, size_t cards, const Layout& layout,
+                           fem::MaterialKind kind, MaterialCard& mc);
   void rigid(const KeywordBlock& b, bool titled);
   void viscoelastic(const KeywordBlock& b, bool titled);
   void rubber(const KeywordBlock& b, bool titled);

@@ -322,6 +322,27 @@ TEST(MembraneUniaxial, ReactionIsTheFirstPiolaKirchhoffStress) {
   EXPECT_NEAR(e[1], -kNu * e11, 1e-14);
 }
 
+// The work of the internal forces of block b over a linear ramp of its nodes
+// from x0 to xe in unit time, n steps: -integral of the power dt (trapezoid
+// in time). NaN where a step fails.
+double ramp_work(MembraneBlock& b, const std::vector<Vec3>& x0, const std::vector<Vec3>& xe, int n) {
+  const size_t m = x0.size();
+  std::vector<Vec3> v(m), x(m), f(m);
+  for (size_t i = 0; i < m; ++i) v[i] = xe[i] - x0[i];
+  const double dt = 1.0 / n;
+  double work = 0.0, p_prev = 0.0;
+  for (int s = 1; s <= n; ++s) {
+    for (size_t i = 0; i < m; ++i) x[i] = x0[i] + (s * dt) * v[i];
+    std::fill(f.begin(), f.end(), Vec3{});
+    ForceTotals totals;
+    ElementFailure failure;
+    if (!b.add_forces(x.data(), v.data(), dt, f.data(), totals, failure)) return std::nan("");
+    work -= 0.5 * (p_prev + totals.internal_power) * dt;
+    p_prev = totals.internal_power;
+  }
+  return work;
+}
+
 TEST(MembraneUniaxial, WorkOfTheRampIsTheStrainEnergy) {
   // A slow linear ramp of the nodes to the uniaxial state above (a path that
   // is not uniaxial stress on the way: the energy of the hyperelastic law is
@@ -331,27 +352,11 @@ TEST(MembraneUniaxial, WorkOfTheRampIsTheStrainEnergy) {
   const std::vector<Vec3> x0 = {{0, 0, 0}, {lx, 0, 0}, {lx, w, 0}, {0, w, 0}};
   const double l1 = 1.2, e11 = 0.5 * (l1 * l1 - 1.0);
   const double l2 = std::sqrt(1.0 - 2.0 * kNu * e11);
-  std::vector<Vec3> xe(4), v(4), x(4);
-  const double t_end = 1.0;
-  for (int i = 0; i < 4; ++i) {
-    xe[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
-    v[i] = (1.0 / t_end) * (xe[i] - x0[i]);
-  }
+  std::vector<Vec3> xe(4);
+  for (int i = 0; i < 4; ++i) xe[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
   MembraneBlock b(block({{0, 1, 2, 3}}), elastic(), x0.data());
-  const int n = 2000;
-  const double dt = t_end / n;
-  double work = 0.0, p_prev = 0.0;
-  for (int s = 1; s <= n; ++s) {
-    for (int i = 0; i < 4; ++i) x[i] = x0[i] + (s * dt) * v[i];
-    std::vector<Vec3> f(4);
-    ForceTotals totals;
-    ElementFailure failure;
-    ASSERT_TRUE(b.add_forces(x.data(), v.data(), dt, f.data(), totals, failure));
-    work -= 0.5 * (p_prev + totals.internal_power) * dt;
-    p_prev = totals.internal_power;
-  }
   const double energy = 0.5 * kE * e11 * e11 * kT * lx * w;  // S22 = S12 = 0
-  EXPECT_NEAR(work, energy, 1e-4 * energy);
+  EXPECT_NEAR(ramp_work(b, x0, xe, 2000), energy, 1e-4 * energy);
 }
 
 // *MAT_MOONEY-RIVLIN_RUBBER of latex-like constants.
@@ -406,24 +411,10 @@ TEST(MembraneRubber, WorkOfASqueezeAndStretchIsTheStrainEnergy) {
   const std::vector<Vec3> x0 = {{0, 0, 0}, {lx, 0, 0}, {lx, w, 0}, {0, w, 0}};
   for (const double l1 : {0.5, 2.0}) {
     const double l2 = 1.0 / std::sqrt(l1);
-    std::vector<Vec3> xe(4), v(4), x(4);
-    for (int i = 0; i < 4; ++i) {
-      xe[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
-      v[i] = xe[i] - x0[i];  // over a unit time
-    }
+    std::vector<Vec3> xe(4);
+    for (int i = 0; i < 4; ++i) xe[i] = {l1 * x0[i].x, l2 * x0[i].y, 0.0};
     MembraneBlock b(block({{0, 1, 2, 3}}), rubber(), x0.data());
-    const int n = 4000;
-    const double dt = 1.0 / n;
-    double work = 0.0, p_prev = 0.0;
-    for (int s = 1; s <= n; ++s) {
-      for (int i = 0; i < 4; ++i) x[i] = x0[i] + (s * dt) * v[i];
-      std::vector<Vec3> f(4);
-      ForceTotals totals;
-      ElementFailure failure;
-      ASSERT_TRUE(b.add_forces(x.data(), v.data(), dt, f.data(), totals, failure)) << failure.message;
-      work -= 0.5 * (p_prev + totals.internal_power) * dt;
-      p_prev = totals.internal_power;
-    }
+    const double work = ramp_work(b, x0, xe, 4000);
     const double i1 = l1 * l1 + 2.0 / l1, i2 = 2.0 * l1 + 1.0 / (l1 * l1);
     const double energy = (kRubberA * (i1 - 3.0) + kRubberB * (i2 - 3.0)) * kT * lx * w;
     EXPECT_NEAR(work, energy, 1e-4 * energy) << l1;
