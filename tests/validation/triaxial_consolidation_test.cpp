@@ -3,9 +3,9 @@
 // consolidation, against the checks: after consolidation the axial
 // stress (the top platen's contact force over the section) is within 2 % of
 // the servo's target, and the radial stress from the measurement region
-// (region 2, the whole specimen: its Love-Weber stress is the mean of the
-// tractions the membrane and platens put on it) within 2 % of the cell
-// pressure. Then the strain-controlled stage starts: the platen runs at
+// (region 2, the whole specimen: its Love-Weber stress over the volume the
+// membrane encloses is the mean of the tractions the membrane and platens
+// put on it) within 2 % of the cell pressure. Then the strain-controlled stage starts: the platen runs at
 // VMAX and the deviator rises. About 45 s on this machine.
 #include <gtest/gtest.h>
 
@@ -70,13 +70,18 @@ TEST_F(TriaxialSmall, ConsolidationHoldsTheCellPressureAndTheServoTarget) {
   const double axial = mean(platen, 4) / area;  // the spheres push the top platen up
   // Region 2 (1.5 r wide, from -H/4 to 5H/4) holds every sphere: its
   // Love-Weber sum is the whole specimen's, which over the specimen's
-  // volume (the section times the platens' gap, the platen's contact face
-  // half its 1 mm below its centre) is the specimen's mean stress.
+  // volume is the specimen's mean stress. That volume is the one the
+  // membrane and platens enclose (volume_1.csv, net of half their
+  // thicknesses): the cell pressure presses the membrane into the outer
+  // pores, so the section times the platens' gap (the nominal volume)
+  // overstates it by the membrane's penetration, about 6 % here.
   const double v_region = M_PI * std::pow(1.5 * r, 2) * 1.5 * height;
-  const double v_specimen = area * (mean(top, 4) - 0.5e-3);
-  const double radial =
-      -0.5 * (mean(whole, 5) + mean(whole, 6)) * v_region / v_specimen;  // tension positive in the CSV
-  std::printf("after consolidation: axial %.2f kPa, radial %.2f kPa\n", axial / 1e3, radial / 1e3);
+  const double v_specimen = mean(rows(dir / "tri.out" / "volume_1.csv", 0.15, 0.2), 2);
+  const double v_nominal = area * (mean(top, 4) - 0.5e-3);
+  const double lw = -0.5 * (mean(whole, 5) + mean(whole, 6)) * v_region;  // tension positive in the CSV
+  const double radial = lw / v_specimen;
+  std::printf("after consolidation: axial %.2f kPa, radial %.2f kPa (over the nominal volume %.2f kPa)\n",
+              axial / 1e3, radial / 1e3, lw / v_nominal / 1e3);
   EXPECT_NEAR(axial / sigma3, 1.0, 0.02) << axial;
   EXPECT_NEAR(radial / sigma3, 1.0, 0.02) << radial;
   EXPECT_EQ(whole.back()[1], 900);  // every sphere is in region 2
@@ -84,8 +89,8 @@ TEST_F(TriaxialSmall, ConsolidationHoldsTheCellPressureAndTheServoTarget) {
   // The membrane and platens enclose the specimen: at the start the section
   // times the height (net of half their thicknesses; measured -0.4 %), and
   // the cell pressure then presses the membrane into the outer pores (by
-  // 7 % of the volume here, measured 8.02e-7 m^3 at the start to 7.45e-7
-  // at 0.18 s, while the platens close by 0.6 %).
+  // 6 % of the volume here, measured 8.02e-7 m^3 at the start to 7.53e-7
+  // at 0.18 s, while the platens close by 0.5 %).
   const auto volume = rows(dir / "tri.out" / "volume_1.csv", 0.0, 0.2);
   ASSERT_GT(volume.size(), 10u);
   EXPECT_NEAR(volume.front()[2] / (area * 0.016), 1.0, 0.01);
