@@ -66,6 +66,7 @@ SMALL = Case("small", 8e-3, 0.40e-3, 0.50e-3, 900, 50, 32, [50, 100, 200], 0.3, 
 FULL = Case("full", 36e-3, 0.8e-3, 1.2e-3, 9000, 112, 72, [50, 100, 200], 0.4, 0.25, 0.20, 0.2, 100.0)
 
 GRAIN_E, GRAIN_NU, GRAIN_RHO, GRAIN_FRIC, GRAIN_COR = 5e8, 0.25, 2650.0, 0.5, 0.5
+LOOSE_PREP_FRIC = 1.0  # the grains' friction while the loose specimen grows
 MEMBRANE_E, MEMBRANE_NU, MEMBRANE_T = 1.4e6, 0.49, 0.2e-3
 PLATEN_T = 1e-3
 MEMBRANE_FRIC, PLATEN_FRIC = 0.0, 0.3
@@ -236,7 +237,10 @@ def prep_deck(c, loose=False):
     p_prep = 0.5 * min(c.pressures) * 1e3
     steps_rate = 4.0  # per second: a relative growth of 3e-5 a step
     lines = header(f"triaxial {c.name}: specimen preparation", c.prep_end, c.prep_end / 20, c.prep_end / 4)
-    lines += grains(c, GRAIN_FRIC if loose else 0.0)  # frictionless growth: dense; with friction: loose
+    # Frictionless growth: dense; with friction, loose (twice the grains' own,
+    # as DEM studies prepare loose assemblies: with 0.5 the full specimen
+    # came out dense enough to end its shear at its starting volume).
+    lines += grains(c, LOOSE_PREP_FRIC if loose else 0.0)
     lines += rigid_part(BOTTOM, 10, 10, "bottom platen", True)
     lines += rigid_part(TOP, 11, 11, "top platen", True)
     lines += rigid_part(MOULD, 13, 13, "mould", True)
