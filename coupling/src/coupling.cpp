@@ -80,6 +80,7 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   surface_nodes_.erase(std::unique(surface_nodes_.begin(), surface_nodes_.end()), surface_nodes_.end());
   node_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) node_inv_mass_[i] = fem.free_inverse_mass(i);
+  node_speed_.assign(fem.nodes(), 0.0);
   contact_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) contact_inv_mass_[i] = fem.contact_inverse_mass(i);
   // The contact models: the sphere's material against the segment's, with
@@ -165,6 +166,26 @@ void DeSurfaceCoupling::refresh_coupled(const Particles& p) {
   radius_.resize(coupled_.size());
 }
 
+void DeSurfaceCoupling::list_active() {
+  active_.clear();
+  for (size_t k = 0; k < coupled_.size(); ++k)
+    if (cand_.start[k + 1] > cand_.start[k]) active_.push_back(static_cast<uint32_t>(k));
+}
+
+void DeSurfaceCoupling::add_local_motion(const Particles& p, const fem::Structure& fem, double dt) {
+  for (const uint32_t k : active_) sphere_moved_[k] += dt * norm(p.v[coupled_[k]]);
+  // A segment's points are convex combinations of its nodes: none moves
+  // further than its fastest node.
+  const std::vector<Vec3>& vel = fem.velocities();
+  for (uint32_t a : surface_nodes_) node_speed_[a] = norm(vel[a]);
+  for (size_t s = 0; s < seg_node_.size(); ++s) {
+    const std::array<int32_t, 4>& nd = seg_node_[s];
+    seg_moved_[s] +=
+        dt * std::max({node_speed_[static_cast<size_t>(nd[0])], node_speed_[static_cast<size_t>(nd[1])],
+                       node_speed_[static_cast<size_t>(nd[2])], node_speed_[static_cast<size_t>(nd[3])]});
+  }
+}
+
 double DeSurfaceCoupling::gap(size_t k, uint32_t sg, const std::vector<Vec3>& x) const {
   const std::array<int32_t, 4>& nd = seg_node_[sg];
   const std::array<Vec3, 4> xs{x[static_cast<size_t>(nd[0])], x[static_cast<size_t>(nd[1])],
@@ -180,6 +201,7 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   remapped_.segment.clear();
   remapped_clear_.clear();
   fresh_.clear();
+  remapped_moved_.assign(coupled_.size(), 0.0);  // a fresh sphere's own bound starts at 0
   for (size_t k = 0; k < coupled_.size(); ++k) {
     remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
     const uint32_t o = map.empty() ? coupled_[k] : map[coupled_[k]];
@@ -187,6 +209,7 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
         o < old_size ? std::lower_bound(old_coupled_.begin(), old_coupled_.end(), o) : old_coupled_.end();
     if (it != old_coupled_.end() && *it == o) {
       const size_t j = static_cast<size_t>(it - old_coupled_.begin());
+      remapped_moved_[k] = sphere_moved_[j];
       remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[j],
                                cand_.segment.begin() + cand_.start[j + 1]);
       remapped_clear_.insert(remapped_clear_.end(), cand_clear_.begin() + cand_.start[j],
@@ -198,11 +221,15 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
   std::swap(cand_, remapped_);
   std::swap(cand_clear_, remapped_clear_);
+  std::swap(sphere_moved_, remapped_moved_);
   for (size_t k = 0; k < coupled_.size(); ++k) {
     centre_[k] = p.x[coupled_[k]];
     radius_[k] = p.radius[coupled_[k]];
   }
-  if (fresh_.empty()) return;
+  if (fresh_.empty()) {
+    list_active();
+    return;
+  }
   // The new spheres against the segment boxes of the last search: as good as
   // that search, since the displacement bounds since then still hold.
   std::vector<Vec3> c(fresh_.size());
@@ -217,16 +244,17 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   remapped_.start.assign(coupled_.size() + 1, 0);
   remapped_.segment.clear();
   remapped_clear_.clear();
-  const double now = moved();
   size_t f = 0;
   for (size_t k = 0; k < coupled_.size(); ++k) {
     remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
     if (f < fresh_.size() && fresh_[f] == k) {
-      for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q)
-        if (const double g = gap(k, fresh_cand_.segment[q], x); g < margin_) {
-          remapped_.segment.push_back(fresh_cand_.segment[q]);
-          remapped_clear_.push_back(now + g);
+      for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q) {
+        const uint32_t sg = fresh_cand_.segment[q];
+        if (const double g = gap(k, sg, x); g < margin_) {
+          remapped_.segment.push_back(sg);
+          remapped_clear_.push_back(moved_everywhere_ + seg_moved_[sg] + g);
         }
+      }
       ++f;
     } else {
       remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[k],
@@ -238,6 +266,7 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
   std::swap(cand_, remapped_);
   std::swap(cand_clear_, remapped_clear_);
+  list_active();
 }
 
 void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
@@ -284,7 +313,10 @@ void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
   cand_.start[coupled_.size()] = static_cast<uint32_t>(kept);
   seg.resize(kept);
   cand_clear_.resize(kept);
-  moved_spheres_ = moved_nodes_ = 0.0;
+  moved_spheres_ = moved_nodes_ = moved_everywhere_ = 0.0;
+  sphere_moved_.assign(coupled_.size(), 0.0);
+  seg_moved_.assign(seg_node_.size(), 0.0);
+  list_active();
   steps_since_search_ = 0;
   ++searches_;
 }
@@ -302,6 +334,7 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
         refresh_coupled(p);
         steps_since_search_ = def_.bsort;  // search again for the new order
       }
+      rekey_history(p);
       seen_layout_ = dem.layout_changes();
     }
     // How far anything may have moved since the last search.
@@ -315,6 +348,8 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
     if (searches_ == 0 || steps_since_search_ >= def_.bsort ||
         std::max(moved_spheres_, moved_nodes_) > 0.5 * margin_)
       search(p, fem);
+    else
+      add_local_motion(p, fem, dt);
   } catch (const std::exception& e) {  // bad_alloc in the search: the step still never throws
     error_ = std::string("DE-to-surface coupling search failed: ") + e.what();
     return Status::OutOfMemory;

@@ -47,12 +47,28 @@ bool triangle_beyond(const Vec3& xc, const Vec3& a, const Vec3& b, const Vec3& c
 }  // namespace
 
 std::pair<DeSurfaceCoupling::HistoryIt, DeSurfaceCoupling::HistoryIt> DeSurfaceCoupling::history_of(
-    int64_t id) const {
-  const auto h0 = std::lower_bound(history_.begin(), history_.end(), id,
-                                   [](const History& h, int64_t v) { return h.id < v; });
-  auto h1 = h0;
-  while (h1 != history_.end() && h1->id == id) ++h1;
-  return {h0, h1};
+    uint32_t k, size_t& cursor) const {
+  while (cursor < history_.size() && history_[cursor].k < k) ++cursor;
+  size_t end = cursor;
+  while (end < history_.size() && history_[end].k == k) ++end;
+  return {history_.begin() + static_cast<std::ptrdiff_t>(cursor),
+          history_.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
+void DeSurfaceCoupling::rekey_history(const Particles& p) {
+  id_to_k_.resize(coupled_.size());
+  for (size_t k = 0; k < coupled_.size(); ++k) id_to_k_[k] = {p.id[coupled_[k]], static_cast<uint32_t>(k)};
+  std::sort(id_to_k_.begin(), id_to_k_.end());
+  size_t kept = 0;
+  for (const History& h : history_) {
+    const auto it = std::lower_bound(id_to_k_.begin(), id_to_k_.end(), std::make_pair(h.id, uint32_t{0}));
+    if (it == id_to_k_.end() || it->first != h.id) continue;  // removed, or no longer coupled
+    history_[kept] = h;
+    history_[kept++].k = it->second;
+  }
+  history_.resize(kept);
+  std::stable_sort(history_.begin(), history_.end(),
+                   [](const History& x, const History& y) { return x.k < y.k; });
 }
 
 template <NormalLaw L>
@@ -113,11 +129,13 @@ DeSurfaceCoupling::ContactResult DeSurfaceCoupling::contact_law(Particles& p, ui
 bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, const std::vector<Vec3>& xn) {
   scratch_.clear();
   scratch_seg_.clear();
-  const double now = moved();
+  const double sphere_moved = sphere_moved_[k] + moved_everywhere_;
   for (uint32_t c = cand_.start[k]; c < cand_.start[k + 1]; ++c) {
-    // Still clear: its gap at the last exact distance exceeds all motion since.
-    if (now < cand_clear_[c]) continue;
     const uint32_t s = cand_.segment[c];
+    // Still clear: its gap at the last exact distance exceeds the sphere's
+    // and the segment's motion since.
+    const double now = sphere_moved + seg_moved_[s];
+    if (now < cand_clear_[c]) continue;
     const std::array<int32_t, 4>& nd = seg_node_[s];
     const std::array<Vec3, 4> xs{xn[static_cast<size_t>(nd[0])], xn[static_cast<size_t>(nd[1])],
                                  xn[static_cast<size_t>(nd[2])], xn[static_cast<size_t>(nd[3])]};
@@ -165,12 +183,13 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
   const std::vector<Vec3>& wnode = st.fem.angular_velocities();
   std::vector<Vec3>& fext = st.fem.external_force();
   std::vector<Vec3>& mext = st.fem.external_moment();
-  for (size_t k = 0; k < coupled_.size(); ++k) {
+  size_t cursor = 0;
+  for (const uint32_t k : active_) {
     const uint32_t i = coupled_[k];
     const double r = p.radius[i];
     if (!closest_candidates(k, p.x[i], r, xn)) continue;
     const int64_t id = p.id[i];
-    const auto [h0, h1] = history_of(id);
+    const auto [h0, h1] = history_of(k, cursor);
     accepted_.clear();
     for (uint32_t q : order_) {
       const ClosestPoint& cp = scratch_[q];
@@ -219,7 +238,7 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       st.belt_power += res.belt_power;
       point_contacts_.push_back({i, force, -lever * n});
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
-      next_history_.push_back({id, n, res.shear, res.roll, res.vn});
+      next_history_.push_back({k, id, n, res.shear, res.roll, res.vn});
       note_overlap(id, seg_part_[s], overlap, r);
       ++contacts_;
     }
@@ -242,7 +261,9 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
     shape.rotation = {Vec3{ex.x, ey.x, ez.x}, Vec3{ex.y, ey.y, ez.y}, Vec3{ex.z, ey.z, ez.z}};
     const Vec3 vb = body.velocity(), wb = body.angular_velocity();
     SurfaceForce& on_part = part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(sr.part)])];
-    for (uint32_t i : coupled_) {
+    size_t cursor = 0;
+    for (uint32_t k = 0; k < coupled_.size(); ++k) {
+      const uint32_t i = coupled_[k];
       const double r = p.radius[i];
       const double reach = r + sr.bound;
       if (norm2(p.x[i] - shape.centre) >= reach * reach) continue;
@@ -250,7 +271,7 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       if (!c.touching) continue;
       const Vec3 v_surface = vb + cross(wb, c.point - bc);
       const int64_t id = p.id[i];
-      const auto [h0, h1] = history_of(id);
+      const auto [h0, h1] = history_of(k, cursor);
       const ContactResult res = contact_law<L>(
           p, i, {c.normal, c.depth, r - c.depth, v_surface, 0.0, sr.part}, st.belt, st.dt, h0, h1);
       // The reaction at the contact point, carried to the body through one
@@ -265,7 +286,7 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       st.belt_power += res.belt_power;
       point_contacts_.push_back({i, res.force, c.point - p.x[i]});
       on_part.force -= res.force;
-      next_history_.push_back({id, c.normal, res.shear, res.roll, res.vn});
+      next_history_.push_back({k, id, c.normal, res.shear, res.roll, res.vn});
       note_overlap(id, sr.part, c.depth, r);
       ++contacts_;
     }
@@ -324,9 +345,11 @@ Status DeSurfaceCoupling::add_forces(Simulation& dem, fem::Structure& fem) {
     segment_contacts<NormalLaw::Linear>(st);
     shape_contacts<NormalLaw::Linear>(st);
   }
-  // The new history, by sphere id for the lookups of the next call.
-  std::sort(next_history_.begin(), next_history_.end(),
-            [](const History& x, const History& y) { return x.id < y.id; });
+  // The new history by k for the lookups of the next call: the segments'
+  // contacts came in ascending k, each shape's after them.
+  const auto by_k = [](const History& x, const History& y) { return x.k < y.k; };
+  if (!std::is_sorted(next_history_.begin(), next_history_.end(), by_k))
+    std::stable_sort(next_history_.begin(), next_history_.end(), by_k);
   history_.swap(next_history_);
   fem.add_external_work(0.5 * dt * st.power);
   work_on_surface_ += 0.5 * dt * st.power;

@@ -91,16 +91,23 @@ class DeSurfaceCoupling {
 
   // A host that places surface nodes itself (not by x += dt v) tells the
   // search how far they went, so the early search still sees them.
-  void note_surface_motion(double distance) { moved_nodes_ += distance; }
+  void note_surface_motion(double distance) {
+    moved_nodes_ += distance;
+    moved_everywhere_ += distance;
+  }
   // The same for the spheres' surfaces when their radii grew (by at most
   // `distance`).
-  void note_sphere_growth(double distance) { moved_spheres_ += distance; }
+  void note_sphere_growth(double distance) {
+    moved_spheres_ += distance;
+    moved_everywhere_ += distance;
+  }
 
   // The margin the spheres' boxes are inflated by (a Verlet skin).
   double margin() const { return margin_; }
 
  private:
   struct History {
+    uint32_t k;  // the sphere's position in coupled_ (rekeyed when the DEM reorders)
     int64_t id;  // sphere id
     Vec3 normal;
     Vec3 shear, roll;
@@ -155,8 +162,13 @@ class DeSurfaceCoupling {
   template <NormalLaw L>
   ContactResult contact_law(Particles& p, uint32_t i, const ContactKinematics& k, const Vec3& belt, double dt,
                             HistoryIt h0, HistoryIt h1) const;
-  // The old contacts of the sphere with this id: [h0, h1) of history_.
-  std::pair<HistoryIt, HistoryIt> history_of(int64_t id) const;
+  // The old contacts of coupled sphere k: [h0, h1) of history_. The calls
+  // of one pass ask in ascending k: `cursor` (0 at the pass's start) walks
+  // history_ once.
+  std::pair<HistoryIt, HistoryIt> history_of(uint32_t k, size_t& cursor) const;
+  // After a reorder: each history entry's k from its sphere's id (entries of
+  // spheres no longer coupled are dropped), history_ sorted by k again.
+  void rekey_history(const Particles& p);
   void search(const Particles& p, const fem::Structure& fem);
   void refresh_coupled(const Particles& p);
   // After a reorder, removal or injection: carries the candidates over to
@@ -167,9 +179,9 @@ class DeSurfaceCoupling {
   // segment sg: the exact distance less the contact reach (radius + half
   // thickness); negative when they touch.
   double gap(size_t k, uint32_t sg, const std::vector<Vec3>& x) const;
-  // The displacement bound since the last search: no sphere and no surface
-  // point has closed a gap by more.
-  double moved() const { return moved_spheres_ + moved_nodes_; }
+  // Adds this step's motion to each sphere's and each segment's own
+  // displacement bound (the spheres with candidates; every segment).
+  void add_local_motion(const Particles& p, const fem::Structure& fem, double dt);
   bool coupled(const Particles& p, size_t i) const;  // by its part or its id
 
   CouplingDefinition def_;
@@ -208,26 +220,41 @@ class DeSurfaceCoupling {
   int64_t seen_layout_ = -1;
   // Broad phase state.
   Candidates cand_;  // by position in coupled_
-  // [pairs of cand_] moved() below which candidate c cannot be within reach
-  // (the moved() of its last exact distance plus its gap then): the steps
-  // between searches test only the candidates that may touch, most of a
-  // quasi-static run's candidates are skipped without a look at their nodes.
+  // [pairs of cand_] the sum of its sphere's and its segment's displacement
+  // bounds below which candidate c cannot be within reach (those bounds at
+  // its last exact distance plus its gap then): the steps between searches
+  // test only the candidates that may touch; most of a quasi-static run's
+  // candidates are skipped without a look at their nodes. The bounds are
+  // each sphere's and each segment's own, not the fastest one's: a rattler
+  // or a jittering node elsewhere does not wake every candidate.
   std::vector<double> cand_clear_;
+  std::vector<uint32_t> active_;      // positions in coupled_ with candidates, ascending
+  std::vector<double> sphere_moved_;  // [coupled] sum of dt |v| since the last search
+  std::vector<double> seg_moved_;     // [segments] sum of dt max |v| of its nodes since the last search
+  std::vector<double> node_speed_;    // scratch [FE nodes]: |v| of the surface nodes
+  // Displacements every sphere or segment may have made since the last search
+  // besides its velocity's (host-placed nodes, grown radii).
+  double moved_everywhere_ = 0.0;
   std::vector<Box> boxes_;
   std::vector<Vec3> centre_;  // scratch [coupled]
   std::vector<double> radius_;
   double margin_ = 0.0;
-  double moved_spheres_ = 0.0, moved_nodes_ = 0.0;  // displacement bounds since the last search
+  // The largest displacements since the last search (the fastest sphere's,
+  // the fastest surface node's): past half the margin, a search.
+  double moved_spheres_ = 0.0, moved_nodes_ = 0.0;
+  // Fills active_ from cand_.
+  void list_active();
   int64_t steps_since_search_ = 0;
   int64_t searches_ = 0;
-  // Contact history, sorted by sphere id; rebuilt every call (old/new swap).
+  // Contact history, sorted by k; rebuilt every call (old/new swap).
   std::vector<History> history_, next_history_;
-  std::vector<ClosestPoint> scratch_;  // per sphere: the candidates' closest points
+  std::vector<std::pair<int64_t, uint32_t>> id_to_k_;  // scratch of rekey_history
+  std::vector<ClosestPoint> scratch_;                  // per sphere: the candidates' closest points
   std::vector<uint32_t> scratch_seg_;
   std::vector<uint32_t> order_, accepted_;
   std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
   Candidates remapped_, fresh_cand_;
-  std::vector<double> remapped_clear_;
+  std::vector<double> remapped_clear_, remapped_moved_;
   int64_t contacts_ = 0;
   std::vector<Reaction> reactions_;  // of the last call
   std::vector<PointContact> point_contacts_;
