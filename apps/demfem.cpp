@@ -78,9 +78,12 @@ int main(int argc, char** argv) {
       static_cast<long long>(s.steps), s.dt, s.end_time, static_cast<long long>(s.particles),
       static_cast<long long>(s.contacts), s.wall_seconds, s.particle_steps_per_second);
   if (s.fe_nodes > 0)
-    std::printf("demfem: FE structures: %lld nodes, %lld shell elements, %lld rigid bodies\n",
+    std::printf("demfem: FE structures: %lld nodes, %lld shell elements, %lld rigid bodies%s\n",
                 static_cast<long long>(s.fe_nodes), static_cast<long long>(s.fe_elements),
-                static_cast<long long>(s.rigid_bodies));
+                static_cast<long long>(s.rigid_bodies),
+                s.fe_membrane_substeps > 1
+                    ? (", membrane forces every " + std::to_string(s.fe_membrane_substeps) + " steps").c_str()
+                    : "");
   std::string files;
   for (const std::string& f : s.files) files += (files.empty() ? "" : ", ") + f;
   std::printf("demfem: results in %s/ (%s)\n", out_dir.c_str(), files.c_str());

@@ -10,6 +10,7 @@ add_library(demfem_fem
   src/shell_bt.cpp
   src/rigid_body.cpp
   src/structure.cpp
+  src/structure_subcycle.cpp
   src/enclosed_volume.cpp
 )
 add_library(demfem::fem ALIAS demfem_fem)

@@ -309,6 +309,10 @@ def test_deck(c, kpa, loose=False, membrane_scale=1.0):
     # mass-proportional damping of the FE nodes, D = 20 / t_consolidation:
     # the platens are fixed or servo-driven, so it acts on the membrane alone.
     lines += ["*DAMPING_GLOBAL", "$     LCID    VALDMP", f"0,{20.0 / t_cons:.6g}"]
+    # The membrane's stable step is about 30 times the grains': its forces
+    # (and the cell pressure on it) every 16 steps, at the positions half an
+    # interval ahead (*CONTROL_SUBCYCLE, docs/keywords.md).
+    lines += ["*CONTROL_SUBCYCLE", "$        K", "16"]
     # The cell pressure on the membrane (normals outward: a positive pressure pushes in).
     lines += ["*SET_SEGMENT", "1"]
     for s in membrane_shells:

@@ -109,6 +109,7 @@ Structure::Structure(Model model, Loading loading, double tssfac)
       shells_.back().lump_mass(mass_.data(), rot_inertia_.data());
     }
   }
+  mark_held_pressures();
   // The nodes of each body, in CSR; their offsets in the reference orientation.
   body_start_.assign(1, 0);
   for (size_t b = 0; b < bodies_.size(); ++b) {
@@ -380,18 +381,28 @@ Status Structure::step() {
     if (body_of_node_[i] < 0) x_[i] += dt_ * v_[i];
   time_ += dt_;
   ++steps_;
-  const Status s = compute_forces();
+  const Status s = evaluate_forces(false);
   if (s != Status::Ok) return s;
   add_half_step_work();  // forces of t + dt with the same velocities
   locked_ = false;
   return Status::Ok;
 }
 
-Status Structure::compute_forces() {
+Status Structure::compute_forces() { return evaluate_forces(true); }
+
+Status Structure::evaluate_forces(bool new_interval) {
   const size_t n = x_.size();
-  std::fill(fint_.begin(), fint_.end(), Vec3{});
+  const bool subcycled = subcycled_;
+  if (subcycled) {
+    if (new_interval || steps_ >= next_update_)
+      if (const Status s = update_held_forces(); s != Status::Ok) return s;
+    std::copy(fint_held_.begin(), fint_held_.end(), fint_.begin());
+    std::copy(fext_held_.begin(), fext_held_.end(), fext_.begin());
+  } else {
+    std::fill(fint_.begin(), fint_.end(), Vec3{});
+    std::fill(fext_.begin(), fext_.end(), Vec3{});
+  }
   std::fill(mint_.begin(), mint_.end(), Vec3{});
-  std::fill(fext_.begin(), fext_.end(), Vec3{});
   std::fill(mext_.begin(), mext_.end(), Vec3{});
   const double t = time_;
   gravity_ = loading_.body_acceleration(t);
@@ -405,6 +416,7 @@ Status Structure::compute_forces() {
   }
   for (const SegmentPressure& s : model_.pressures) {
     if (t < s.arrival) continue;
+    if (subcycled && held_pressure_[static_cast<size_t>(&s - model_.pressures.data())]) continue;
     // The curve starts at the arrival time (a pressure pulse arriving at AT).
     const double p = s.scale * curve_value(loading_, s.curve, t - s.arrival);
     const Vec3 &x1 = x_[static_cast<size_t>(s.node[0])], &x2 = x_[static_cast<size_t>(s.node[1])],
@@ -418,13 +430,15 @@ Status Structure::compute_forces() {
   }
   ForceTotals totals;
   ElementFailure failure;
-  for (MembraneBlock& b : membranes_)
-    if (!b.add_forces(x_.data(), v_.data(), dt_, fint_.data(), totals, failure))
-      return fail(Status::InvertedElement, failure.message);
+  if (!subcycled)
+    for (MembraneBlock& b : membranes_)
+      if (!b.add_forces(x_.data(), v_.data(), dt_, fint_.data(), totals, failure))
+        return fail(Status::InvertedElement, failure.message);
   for (ShellBlock& b : shells_)
     if (!b.add_forces(x_.data(), v_.data(), w_.data(), dt_, fint_.data(), mint_.data(), totals, failure))
       return fail(Status::InvertedElement, failure.message);
   if (started_) work_.hourglass -= dt_ * totals.hourglass_power;
+  if (subcycled) return Status::Ok;  // the folds are counted at the interval's start
   folded_points_ = totals.folded_points;
   most_folded_points_ = std::max(most_folded_points_, folded_points_);
   return Status::Ok;

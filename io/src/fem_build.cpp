@@ -323,6 +323,7 @@ void FemKeywords::Build::constraints_and_loads() {
     out.damping.curve = curve(d.lcid, d.where);
     out.damping.value = d.value;
   }
+  out.subcycle = k.subcycle_;
 }
 
 // In this order, later ones winning: *INITIAL_VELOCITY, *INITIAL_VELOCITY_NODE,

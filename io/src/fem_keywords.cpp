@@ -57,6 +57,8 @@ const Layout kGeneration2 = {{"XC", 10}, {"YC", 10}, {"ZC", 10},    {"NX", 10},
 const Layout kDamping = {{"LCID", 10}, {"VALDMP", 10}, {"STX", 10}, {"STY", 10},
                          {"STZ", 10},  {"SRX", 10},    {"SRY", 10}, {"SRZ", 10}};
 
+const Layout kSubcycle = {{"K", 10}, {"L", 10}};
+
 bool valid_dof(int64_t dof) { return (dof >= 1 && dof <= 3) || (dof >= 5 && dof <= 7); }
 
 }  // namespace
@@ -120,6 +122,7 @@ bool FemKeywords::read(const KeywordBlock& b) {
       {"INITIAL_VELOCITY", [](F& k, const KeywordBlock& kb) { k.velocity(kb); }},
       {"INITIAL_VELOCITY_GENERATION", [](F& k, const KeywordBlock& kb) { k.generation(kb); }},
       {"DAMPING_GLOBAL", [](F& k, const KeywordBlock& kb) { k.damping(kb); }},
+      {"CONTROL_SUBCYCLE", [](F& k, const KeywordBlock& kb) { k.subcycle(kb); }},
       {"DEMFEM_RIGID_SHAPE", [](F& k, const KeywordBlock& kb) { k.rigid_shape(kb); }},
   };
   return dispatch(*this, table, b);
@@ -601,6 +604,25 @@ void FemKeywords::damping(const KeywordBlock& b) {
       break;
     }
   dampings_.push_back(std::move(d));
+}
+
+// *CONTROL_SUBCYCLE (no card: K = 16, LS-DYNA's default). Its rule is
+// fem::Subcycle::check's.
+void FemKeywords::subcycle(const KeywordBlock& b) {
+  if (subcycle_given_) fail(at(b, b.line), "*CONTROL_SUBCYCLE is given twice");
+  subcycle_given_ = true;
+  subcycle_.ratio = 16;
+  if (b.cards.empty()) return;
+  if (b.cards.size() > 1) fail(at(b, b.cards[1].line), "unexpected extra card");
+  const Where w = at(b, b.cards[0].line);
+  const CardFields f(b.cards[0], kSubcycle, w);
+  subcycle_.ratio = f.integer(0, 16);
+  if (subcycle_.ratio == 0) subcycle_.ratio = 16;  // 0: the default, as LS-DYNA reads it
+  if (f.integer(1, 0) != 0)
+    fail(w,
+         "field L (the rigid bodies' ratio) is not supported; leave it blank: rigid bodies, shells and "
+         "contacts act every step, only membranes are subcycled");
+  check(w, subcycle_.check());
 }
 
 }  // namespace demfem::io

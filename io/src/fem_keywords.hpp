@@ -201,6 +201,7 @@ class FemKeywords : public KeywordFamily {
   void velocity(const KeywordBlock& b);
   void generation(const KeywordBlock& b);
   void damping(const KeywordBlock& b);
+  void subcycle(const KeywordBlock& b);
   void rigid_shape(const KeywordBlock& b);
 
   std::vector<SectionCard> sections_;
@@ -219,6 +220,8 @@ class FemKeywords : public KeywordFamily {
   std::vector<VelocitySetCard> velocities_;
   std::vector<GenerationCard> generations_;
   std::vector<DampingCard> dampings_;
+  fem::Subcycle subcycle_;
+  bool subcycle_given_ = false;
   std::vector<ShapeCard> shapes_;
   std::vector<std::string> warnings_;
 };

@@ -168,7 +168,10 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     sum.seconds_dem = world->phase_seconds().dem;
     sum.seconds_fe = world->phase_seconds().fe;
     sum.seconds_coupling = world->phase_seconds().coupling;
-    if (const fem::Structure* fe = world->fem()) sum.fe_folded_points = fe->most_folded_points();
+    if (const fem::Structure* fe = world->fem()) {
+      sum.fe_folded_points = fe->most_folded_points();
+      sum.fe_membrane_substeps = fe->membrane_substeps();
+    }
     // The final state is always written; after a failure too where it is
     // still finite (the guard stopped it: what it shows is the cause), else
     // the last finite one is the one written at its interval.

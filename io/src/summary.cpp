@@ -35,6 +35,7 @@ void write_summary(const std::string& path, const Summary& s) {
                "  \"wall_seconds\": %.6f,\n  \"particle_steps_per_second\": %.6e,\n  \"seconds_dem\": %.6f,\n"
                "  \"seconds_fe\": %.6f,\n  \"seconds_coupling\": %.6f,\n  \"fe_nodes\": %lld,\n"
                "  \"fe_elements\": %lld,\n  \"rigid_bodies\": %lld,\n  \"fe_folded_points\": %lld,\n"
+               "  \"fe_membrane_substeps\": %lld,\n"
                "  \"couplings\": %lld,\n"
                "  \"injected\": %lld,\n  \"injected_mass\": %.9e,\n  \"removed_mass\": %.9e\n}\n",
                json_string(s.status).c_str(), json_string(s.message).c_str(), s.end_time,
@@ -43,8 +44,8 @@ void write_summary(const std::string& path, const Summary& s) {
                s.particle_steps_per_second, s.seconds_dem, s.seconds_fe, s.seconds_coupling,
                static_cast<long long>(s.fe_nodes), static_cast<long long>(s.fe_elements),
                static_cast<long long>(s.rigid_bodies), static_cast<long long>(s.fe_folded_points),
-               static_cast<long long>(s.couplings), static_cast<long long>(s.injected), s.injected_mass,
-               s.removed_mass);
+               static_cast<long long>(s.fe_membrane_substeps), static_cast<long long>(s.couplings),
+               static_cast<long long>(s.injected), s.injected_mass, s.removed_mass);
   if (std::fclose(f) != 0) throw Error(Status::IoError, path + ": write failed");
 }
 

@@ -182,6 +182,27 @@ TEST(DeckFem, DampingGlobalAndTimestep) {
   EXPECT_TRUE(plain.warnings.empty());
 }
 
+TEST(DeckFem, ControlSubcycle) {
+  EXPECT_EQ(parse(with({})).fem.subcycle.ratio, 1);                           // none: every step
+  EXPECT_EQ(parse(with({"*CONTROL_SUBCYCLE"})).fem.subcycle.ratio, 16);       // no card: LS-DYNA's K
+  EXPECT_EQ(parse(with({"*CONTROL_SUBCYCLE", "0"})).fem.subcycle.ratio, 16);  // 0: the default
+  EXPECT_EQ(parse(with({"*CONTROL_SUBCYCLE", "4"})).fem.subcycle.ratio, 4);
+  Lines lines = with({"*CONTROL_SUBCYCLE", "2000"});
+  std::string msg = error_of(lines);
+  EXPECT_TRUE(contains(msg, at(lines, "2000", "CONTROL_SUBCYCLE"))) << msg;
+  EXPECT_TRUE(contains(msg, "field K must lie in [1, 1024]")) << msg;
+  lines = with({"*CONTROL_SUBCYCLE", "-3"});
+  EXPECT_TRUE(contains(error_of(lines), "field K must lie in [1, 1024]")) << error_of(lines);
+  lines = with({"*CONTROL_SUBCYCLE", "16,4"});
+  msg = error_of(lines);
+  EXPECT_TRUE(contains(msg, at(lines, "16,4", "CONTROL_SUBCYCLE"))) << msg;
+  EXPECT_TRUE(contains(msg, "field L")) << msg;
+  lines = with({"*CONTROL_SUBCYCLE", "8", "*CONTROL_SUBCYCLE", "8"});
+  EXPECT_TRUE(contains(error_of(lines), "*CONTROL_SUBCYCLE is given twice")) << error_of(lines);
+  lines = with({"*CONTROL_SUBCYCLE", "8", "9"});
+  EXPECT_TRUE(contains(error_of(lines), "unexpected extra card")) << error_of(lines);
+}
+
 // --- initial velocities ---------------------------------------------------------------
 
 TEST(DeckFem, InitialVelocityOfASetAllNodesAndExemptions) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "demfem/base/loading.hpp"
+#include "demfem/base/rules.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/element_block.hpp"
 #include "demfem/fem/material.hpp"
@@ -88,6 +89,26 @@ struct GlobalDamping {
   double value = 0.0;
 };
 
+// *CONTROL_SUBCYCLE: the membranes' internal forces, and the segment
+// pressures on membrane nodes, computed every n steps instead of every step:
+// n the largest power of two <= K with n dt within the membranes' own stable
+// step (TSSFAC times their element steps, chosen again at each update), so
+// a membrane whose stable step is many times the grains' (a triaxial
+// membrane's is about 30 times) costs a fraction of a step. The forces are
+// evaluated at the positions predicted half an update ahead (x + n dt v / 2)
+// and held for the n steps: on a linear spring the update's amplification is
+// 1 - (omega n dt)^2 / (2 n) <= 1 (held at the start of the interval instead,
+// it would be 1 + (omega n dt)^2 (n - 1) / (2 n): growth), stable up to
+// omega n dt < 2 sqrt(n / (n + 1)), as the central difference at n dt.
+// Contacts, shells and rigid bodies act every step. K = 1: every step.
+struct Subcycle {
+  int64_t ratio = 1;  // K
+  FieldCheck check() const {
+    if (!(ratio >= 1 && ratio <= 1024)) return FieldError{"K", "must lie in [1, 1024]"};
+    return std::nullopt;
+  }
+};
+
 // *DEMFEM_RIGID_SHAPE: a convex shape (a box or a cylinder: a tool, a pile)
 // that moves with a rigid part and stands for its surface in DE-to-surface
 // couplings (the part's shells then give no segments). Reference pose at t = 0.
@@ -118,6 +139,7 @@ struct Model {
   std::vector<PrescribedMotion> motions;
   std::vector<RigidShape> shapes;
   GlobalDamping damping;
+  Subcycle subcycle;
 
   // Building by calls (tests, the C API later).
   int32_t add_node(int64_t id, const Vec3& x, const Vec3& v = {});

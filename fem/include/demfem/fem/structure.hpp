@@ -7,6 +7,7 @@
 // External forces added between steps (by a coupling) go into
 // external_force() / external_moment() after compute_forces() and before the
 // next step(); they are cleared by the step.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -52,7 +53,11 @@ class Structure {
   // TSSFAC times the smallest element step (infinite with no deformable element).
   double stable_time_step() const;
   // The step used from now on (the DEM and FE share one: the smaller wins).
-  void set_time_step(double dt) { dt_ = dt; }
+  // Subcycled membranes (*CONTROL_SUBCYCLE) update at the next step.
+  void set_time_step(double dt) {
+    if (dt != dt_) next_update_ = std::min(next_update_, steps_ + 1);
+    dt_ = dt;
+  }
   double dt() const { return dt_; }
 
   // Advances one step. Never throws; an inverted element or a non-finite
@@ -65,6 +70,9 @@ class Structure {
   // normal: a membrane folds as a fabric does) at the last force
   // computation, and the most at any step of the run.
   int64_t folded_points() const { return folded_points_; }
+  // Steps between the membranes' force updates (*CONTROL_SUBCYCLE): 1
+  // without subcycling; else the n of the current interval.
+  int64_t membrane_substeps() const { return substeps_; }
   int64_t most_folded_points() const { return most_folded_points_; }
   const Loading& loading() const { return loading_; }
   const Model& model() const { return model_; }
@@ -128,16 +136,27 @@ class Structure {
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
 
-  // Recomputes the forces at the current state (loads, then elements): the
-  // step calls it; a coupling that changed positions may too.
+  // Recomputes the forces at the current state (loads, then elements); a
+  // coupling or a host that changed positions may call it. Subcycled
+  // membranes (*CONTROL_SUBCYCLE) start a new interval here.
   Status compute_forces();
 
  private:
   Status fail(Status s, std::string msg);
+  // The forces of the step (new_interval false: subcycled membranes update
+  // when their interval is over) or of compute_forces (true).
+  Status evaluate_forces(bool new_interval);
   // Sum over the nodes of f . v + m . w: internal (element forces) and
   // external (loads, couplings, gravity) power at the current arrays.
   void add_half_step_work();
   void body_resultant(size_t b, Vec3& force, Vec3& moment) const;
+  // *CONTROL_SUBCYCLE (structure_subcycle.cpp): the pressures it holds, the
+  // steps of the next interval, and the membranes' forces and held
+  // pressures at the positions predicted half an interval ahead, into
+  // fint_held_ and fext_held_, when an interval starts.
+  void mark_held_pressures();
+  int64_t choose_substeps() const;
+  Status update_held_forces();
   Vec3 synchronous_angular_velocity(size_t node) const;
 
   Model model_;
@@ -167,6 +186,13 @@ class Structure {
   double time_ = 0.0;
   int64_t steps_ = 0;
   int64_t folded_points_ = 0, most_folded_points_ = 0;
+  // Subcycling: steps per interval, the step the next interval starts and
+  // the last one started; the membranes' forces and the held pressures of
+  // the interval; scratch positions; [pressures] held (all nodes on membranes).
+  int64_t substeps_ = 1, next_update_ = 0, last_update_ = 0;
+  std::vector<Vec3> fint_held_, fext_held_, x_ahead_;
+  std::vector<uint8_t> held_pressure_;
+  bool subcycled_ = false;  // K > 1 and a membrane
   bool started_ = false;
   bool locked_ = false;
   std::string error_;

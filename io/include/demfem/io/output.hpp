@@ -198,7 +198,8 @@ struct Summary {
   int64_t fe_nodes = 0;
   int64_t fe_elements = 0;
   int64_t rigid_bodies = 0;
-  int64_t fe_folded_points = 0;  // the most membrane points folded at any step (fem::Structure)
+  int64_t fe_folded_points = 0;      // the most membrane points folded at any step (fem::Structure)
+  int64_t fe_membrane_substeps = 1;  // steps per membrane force update at the end (*CONTROL_SUBCYCLE)
   int64_t couplings = 0;
   int64_t injected = 0;  // spheres put in by *DEFINE_DE_INJECTION
   double injected_mass = 0.0;
