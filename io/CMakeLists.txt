@@ -17,6 +17,7 @@ add_library(demfem_io
   src/measure_csv.cpp
   src/specimen.cpp
   src/states_h5.cpp
+  src/checkpoint.cpp
   src/summary.cpp
   src/run_case.cpp
   src/output_files.cpp
@@ -24,4 +25,5 @@ add_library(demfem_io
 add_library(demfem::io ALIAS demfem_io)
 target_include_directories(demfem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(demfem_io PUBLIC demfem::world demfem::core demfem::fem demfem::coupling PRIVATE HDF5::HDF5)
+target_compile_definitions(demfem_io PRIVATE DEMFEM_VERSION_STRING="${PROJECT_VERSION}")
 demfem_warnings(demfem_io)

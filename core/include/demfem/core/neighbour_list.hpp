@@ -60,6 +60,21 @@ class NeighbourList {
 
   size_t pairs() const { return partner.size(); }
 
+  // The list as built and its histories (base/state_archive.hpp): restored
+  // as it was, the pairs keep their order and the forces their sums' order.
+  template <class A>
+  void archive(A& a) {
+    a("row_start", row_start);
+    a("partner", partner);
+    a("image", image);
+    a("touching", touching);
+    a("shear", shear);
+    a("vn_prev", vn_prev);
+    a("roll", roll);
+    a("twist", twist);
+    a("builds", builds);
+  }
+
   // Builds the list for the current positions. `old_of_new` (may be empty:
   // identity) maps each local index to the index it had when the previous
   // list was built, so history follows the spheres through a reordering.

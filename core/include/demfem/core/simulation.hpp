@@ -11,8 +11,10 @@
 // (contacts and walls; body loads are applied as accelerations).
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "demfem/base/state_archive.hpp"
 #include "demfem/base/status.hpp"
 #include "demfem/core/bonds.hpp"
 #include "demfem/core/forces.hpp"
@@ -159,6 +161,69 @@ class Simulation {
   // Whether positions, velocities and energies are all finite (what is
   // worth writing out after a failure).
   bool state_finite() const;
+
+  // The run state (base/state_archive.hpp): the spheres, their lists and
+  // histories, the counters, clocks and accumulators, as the integrator
+  // keeps them (velocities at the half step once started). What the model
+  // gives (laws, walls, the domain, the skin) is not listed. Sources and
+  // bonds are not listed yet: checkpoint_unsupported() names them.
+  template <class A>
+  void archive(A& a) {
+    a("time", time_);
+    a("dt", dt_);
+    a("steps", steps_);
+    a("last_sort_step", last_sort_step_);
+    a("removed", removed_);
+    a("layout_changes", layout_changes_);
+    a("layout_before_step", layout_before_step_);
+    a("layout_old_size", layout_old_size_);
+    a("layout_map", layout_map_);
+    a("layout_remappable", layout_remappable_);
+    a("removed_mass", removed_mass_);
+    a("work/body", work_.body);
+    a("work/injected", work_.injected);
+    a("work/removed", work_.removed);
+    a("work/host", work_.host);
+    a("work/growth", work_.growth);
+    a("next_id", next_id_);
+    for (auto [name, s] : {std::pair{"last_pairs/", &last_}, std::pair{"last_walls/", &last_wall_}}) {
+      auto b = prefixed(a, name);
+      b("contacts", s->contacts);
+      b("bridges", s->bridges);
+      b("elastic_energy", s->elastic_energy);
+      b("deep", s->deep);
+    }
+    a("record/pair", record_.pair);
+    a("record/wall", record_.wall);
+    a("record/step", record_.step);
+    a("record_always", record_always_);
+    a("capillary_energy", capillary_energy_);
+    a("elastic_energy", elastic_energy_);
+    a("momentum", momentum_);
+    a("mass_total", mass_total_);
+    a("moved_bound", moved_bound_);
+    a("half_skin", half_skin_);
+    a("started", started_);
+    a("gravity", gravity_);
+    a("rotations", rotations_);
+    a("r_min", r_min_);
+    a("particles/id", p_.id);
+    a("particles/part", p_.part);
+    a("particles/radius", p_.radius);
+    a("particles/inv_mass", p_.inv_mass);
+    a("particles/inv_inertia", p_.inv_inertia);
+    a("particles/x", p_.x);
+    a("particles/v", p_.v);
+    a("particles/w", p_.w);
+    a("particles/f", p_.f);
+    a("particles/t", p_.t);
+    auto nl = prefixed(a, "neighbours/");
+    nl_.archive(nl);
+    auto wc = prefixed(a, "wall_contacts/");
+    wc_.archive(wc);
+  }
+  // What of this run a checkpoint cannot hold yet ("" when it holds all).
+  std::string checkpoint_unsupported() const;
   // From the synchronous velocities.
   Energies energies() const;
   Vec3 linear_momentum() const;

@@ -21,6 +21,17 @@ class WallContacts {
   bool rolling = false, twisting = false;
 
   size_t size() const { return sphere.size(); }
+
+  template <class A>  // base/state_archive.hpp
+  void archive(A& a) {
+    a("sphere", sphere);
+    a("wall", wall);
+    a("touching", touching);
+    a("shear", shear);
+    a("vn_prev", vn_prev);
+    a("roll", roll);
+    a("twist", twist);
+  }
   // `old_of_new` as for NeighbourList::build.
   void build(const Particles& p, const std::vector<PlanarWall>& walls, double reach,
              const std::vector<uint32_t>& old_of_new, size_t old_n);

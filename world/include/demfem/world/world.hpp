@@ -199,6 +199,27 @@ class World {
   // What the set-up found worth a word (initial penetrations).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  // The run state a checkpoint holds (base/state_archive.hpp): the DEM's
+  // (under dem/), the output clocks and the energy balance's accumulators.
+  // A checkpoint read into a World built from the same model continues the
+  // run as it would have gone on.
+  template <class A>
+  void archive(A& a) {
+    a("clocks/glstat", glstat_clock_.next);
+    a("clocks/states", states_clock_.next);
+    for (size_t k = 0; k < region_clocks_.size(); ++k)
+      a(("clocks/region_" + std::to_string(k)).c_str(), region_clocks_[k].next);
+    a("energy/initial", initial_energy_);
+    a("energy/host_surface_work", host_surface_work_);
+    a("energy/peak_given", peak_given_);
+    auto dem = prefixed(a, "dem/");
+    sim_->archive(dem);
+  }
+  // What of this run a checkpoint cannot hold yet ("" when it holds all):
+  // FE structures, couplings, host surfaces, servos, growth, sources and
+  // bonds are the next steps of the issue "Checkpoint and restart".
+  std::string checkpoint_unsupported() const;
+
  private:
   struct Host {
     uint32_t first = 0, nodes = 0;  // FE node indices [first, first + nodes)

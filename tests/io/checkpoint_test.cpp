@@ -1,0 +1,214 @@
+// Checks io/src/checkpoint.cpp and the state lists it writes
+// (Simulation::archive, World::archive): a run of 2N steps and a run of N
+// steps, a checkpoint, a World built anew from the same deck, the
+// checkpoint read into it and N more steps end in the same bits; a
+// truncated file, a flipped byte in a dataset, another format version and
+// another model's checkpoint are refused naming the file, and change
+// nothing; state a checkpoint cannot hold yet is refused by name.
+#include "demfem/io/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "demfem/io/deck.hpp"
+#include "demfem/world/world.hpp"
+#include "support/io_support.hpp"
+
+namespace demfem::io {
+namespace {
+
+using namespace demfem::test;
+using Checkpoint = TempDir;
+
+// 80 Hertzian spheres with sliding, rolling and twisting friction poured
+// into a box of planar walls under a strong gravity (100 m/s^2: they land
+// within the test's few thousand steps): every kind of pair and wall
+// history is live when the checkpoint is taken.
+std::string pour_deck(int spheres = 80) {
+  return "*KEYWORD\n*CONTROL_TERMINATION\n1.0\n*CONTROL_DISCRETE_ELEMENT\n0.3,0.3,0.4,0.05\n"
+         "*DEMFEM_DE_MODEL\n1,0.5,0.1\n"
+         "*MAT_ELASTIC\n1,2650.0,5.0e7,0.25\n*PART\nsand\n1,0,1\n"
+         "*LOAD_BODY_Z\n0,100.0\n"
+         "*RIGIDWALL_PLANAR\n0\n0,0,0,0,0,1,0.3\n"
+         "*RIGIDWALL_PLANAR\n0\n0,0,0,1,0,0,0.3\n*RIGIDWALL_PLANAR\n0\n0.012,0,0,-1,0,0,0.3\n"
+         "*RIGIDWALL_PLANAR\n0\n0,0,0,0,1,0,0.3\n*RIGIDWALL_PLANAR\n0\n0,0.012,0,0,-1,0,0.3\n"
+         "*DATABASE_GLSTAT\n0.001\n"
+         "*DEMFEM_MEASURE_REGION\n1,1,0\n0.0005,0.0005,0.0005,0.0115,0.0115,0.008\n"
+         "*DEMFEM_GENERATE\n1," +
+         std::to_string(spheres) + ",0.8e-3,1.0e-3,7,1\n*END\n";
+}
+
+world::World pour(const fs::path& dir) {
+  return world::World(parse_deck(pour_deck(), (dir / "pour.k").string()));
+}
+
+void run(world::World& w, int steps) {
+  for (int k = 0; k < steps; ++k) ASSERT_EQ(w.step(w.energy_due_next()), Status::Ok) << w.last_error();
+}
+
+// Every field of the state list, as bytes, by name.
+struct Bytes {
+  std::vector<std::pair<std::string, std::vector<unsigned char>>> fields;
+  template <class T>
+  void operator()(const char* name, T& v) {
+    std::vector<unsigned char> b;
+    if constexpr (requires { v.data(); }) {
+      b.resize(v.size() * sizeof(*v.data()));
+      if (!b.empty()) std::memcpy(b.data(), static_cast<const void*>(v.data()), b.size());
+    } else {
+      b.resize(sizeof(T));
+      std::memcpy(b.data(), static_cast<const void*>(&v), sizeof(T));
+    }
+    fields.emplace_back(name, std::move(b));
+  }
+};
+Bytes bytes_of(world::World& w) {
+  Bytes b;
+  w.archive(b);
+  return b;
+}
+
+void expect_same_state(world::World& a, world::World& b) {
+  const Bytes x = bytes_of(a), y = bytes_of(b);
+  ASSERT_EQ(x.fields.size(), y.fields.size());
+  for (size_t k = 0; k < x.fields.size(); ++k) {
+    EXPECT_EQ(x.fields[k].first, y.fields[k].first);
+    EXPECT_TRUE(x.fields[k].second == y.fields[k].second) << x.fields[k].first << " differs";
+  }
+}
+
+constexpr int kHalf = 3000;
+
+TEST_F(Checkpoint, RestartedRunEndsInTheSameBitsAsTheWholeRun) {
+  world::World whole = pour(dir);
+  run(whole, 2 * kHalf);
+  ASSERT_GT(whole.dem().contacts(), 50);  // friction, rolling and twisting springs are live
+
+  world::World first = pour(dir);
+  run(first, kHalf);
+  ASSERT_GT(first.dem().contacts(), 20);  // live histories in the checkpoint
+  const std::string file = (dir / "0000003000.h5").string();
+  write_checkpoint(file, first);
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+
+  world::World resumed = pour(dir);  // the model from the deck, the state from the file
+  read_checkpoint(file, resumed);
+  expect_same_state(first, resumed);
+  EXPECT_EQ(resumed.steps(), kHalf);
+  run(resumed, kHalf);
+  expect_same_state(whole, resumed);
+  EXPECT_EQ(resumed.time(), whole.time());
+  const world::EnergyBalance e1 = whole.energy_balance(), e2 = resumed.energy_balance();
+  EXPECT_EQ(e1.total(), e2.total());
+  EXPECT_EQ(e1.external, e2.external);
+}
+
+std::string refusal(const std::string& file, world::World& w) {
+  try {
+    read_checkpoint(file, w);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(Checkpoint, DamagedOrForeignFilesAreRefusedAndChangeNothing) {
+  world::World w = pour(dir);
+  run(w, 200);
+  const std::string good = (dir / "good.h5").string();
+  write_checkpoint(good, w);
+  world::World fresh = pour(dir);
+  const Bytes before = bytes_of(fresh);
+  auto unchanged = [&] {
+    const Bytes after = bytes_of(fresh);
+    for (size_t k = 0; k < after.fields.size(); ++k)
+      EXPECT_TRUE(after.fields[k].second == before.fields[k].second) << after.fields[k].first << " changed";
+  };
+  const std::vector<char> content = [&] {
+    std::ifstream in(good, std::ios::binary);
+    return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+  }();
+  auto write_copy = [&](const std::string& name, const std::vector<char>& c) {
+    const std::string p = (dir / name).string();
+    std::ofstream(p, std::ios::binary).write(c.data(), static_cast<std::streamsize>(c.size()));
+    return p;
+  };
+
+  // Truncated to half.
+  const std::string truncated =
+      write_copy("truncated.h5", {content.begin(), content.begin() + content.size() / 2});
+  std::string msg = refusal(truncated, fresh);
+  EXPECT_TRUE(contains(msg, "checkpoint " + truncated)) << msg;
+  EXPECT_TRUE(contains(msg, "damaged") || contains(msg, "truncated")) << msg;
+  unchanged();
+
+  // One byte flipped inside the positions' data (found in the file by the
+  // bytes of the first sphere's position): the Fletcher-32 checksum fails.
+  std::vector<char> flipped = content;
+  {
+    const Vec3 x0 = w.dem().particles().x[0];
+    const char* key = reinterpret_cast<const char*>(&x0);
+    const auto at = std::search(flipped.begin(), flipped.end(), key, key + sizeof(Vec3));
+    ASSERT_NE(at, flipped.end());
+    at[sizeof(Vec3) + 3] ^= 0x10;  // in the second sphere's position
+  }
+  const std::string bad_byte = write_copy("flipped.h5", flipped);
+  msg = refusal(bad_byte, fresh);
+  EXPECT_TRUE(contains(msg, "dem/particles/x")) << msg;
+  EXPECT_TRUE(contains(msg, "checksum")) << msg;
+  unchanged();
+
+  // Another format version.
+  const std::string other = write_copy("other_version.h5", content);
+  {
+    const hid_t f = H5Fopen(other.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+    const int64_t v = kCheckpointFormatVersion + 1;
+    H5Awrite(a, H5T_NATIVE_INT64, &v);
+    H5Aclose(a);
+    H5Fclose(f);
+  }
+  msg = refusal(other, fresh);
+  EXPECT_TRUE(contains(msg, "of another format")) << msg;
+  EXPECT_TRUE(contains(msg, "checkpoint format " + std::to_string(kCheckpointFormatVersion + 1))) << msg;
+  EXPECT_TRUE(contains(msg, "(format " + std::to_string(kCheckpointFormatVersion) + ")")) << msg;
+  unchanged();
+
+  // Another model's state layout (a second measurement region, a clock more).
+  std::string deck = pour_deck();
+  deck.insert(deck.find("*END"), "*DEMFEM_MEASURE_REGION\n2,1,0\n0,0,0,0.01,0.01,0.01\n");
+  world::World two(parse_deck(deck, (dir / "two.k").string()));
+  msg = refusal(good, two);
+  EXPECT_TRUE(contains(msg, "another state layout")) << msg;
+
+  // Not a file, not HDF5.
+  EXPECT_TRUE(contains(refusal((dir / "none.h5").string(), fresh), "no such file"));
+  const std::string text = write_copy("text.h5", {'h', 'e', 'l', 'l', 'o'});
+  EXPECT_TRUE(contains(refusal(text, fresh), "not an HDF5 file")) << refusal(text, fresh);
+  unchanged();
+}
+
+TEST_F(Checkpoint, StateItCannotHoldYetIsRefusedByName) {
+  std::string deck = pour_deck();
+  deck.insert(deck.find("*END"),
+              "*DEFINE_DE_INJECTION\n1,0,0.006,0.006,0.02,0.008,0.008,0\n"
+              "0.01,0.0008,0.001,0,0,-0.5,0.0\n");
+  world::World w(parse_deck(deck, (dir / "src.k").string()));
+  try {
+    write_checkpoint((dir / "src.h5").string(), w);
+    ADD_FAILURE() << "a run with a source was written";
+  } catch (const Error& e) {
+    EXPECT_TRUE(contains(e.what(), "sources")) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "src.h5"));
+}
+
+}  // namespace
+}  // namespace demfem::io
