@@ -1,5 +1,5 @@
 // The `demfem` command: runs an LS-DYNA-style keyword deck.
-//   demfem run DECK [-o DIR] [--progress SECONDS | -q]
+//   demfem run DECK [-o DIR] [--progress SECONDS | -q] [--checkpoint-every STEPS [--keep N]]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,16 +12,19 @@
 namespace {
 
 int usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: demfem run DECK [-o DIR] [--progress SECONDS | -q]\n"
-               "  Runs the keyword deck DECK; results go to DIR (default: DECK's name with .out):\n"
-               "  glstat.csv, states.h5 + states.xdmf (open in ParaView), summary.json, and\n"
-               "  rbforc.csv and rbdout.csv when the deck has rigid parts, rcforc.csv when\n"
-               "  it has DE-to-surface couplings, measure_ID.csv and volume_ID.csv for its\n"
-               "  measurement regions and volumes, specimen.k after a radius expansion\n"
-               "  (README.md lists the columns). A progress line goes to stderr every 10 s of\n"
-               "  wall time (--progress SECONDS to change it, -q for none).\n"
-               "  demfem --version\n");
+  std::fprintf(
+      out,
+      "usage: demfem run DECK [-o DIR] [--progress SECONDS | -q] [--checkpoint-every STEPS [--keep N]]\n"
+      "  Runs the keyword deck DECK; results go to DIR (default: DECK's name with .out):\n"
+      "  glstat.csv, states.h5 + states.xdmf (open in ParaView), summary.json, and\n"
+      "  rbforc.csv and rbdout.csv when the deck has rigid parts, rcforc.csv when\n"
+      "  it has DE-to-surface couplings, measure_ID.csv and volume_ID.csv for its\n"
+      "  measurement regions and volumes, specimen.k after a radius expansion\n"
+      "  (README.md lists the columns). A progress line goes to stderr every 10 s of\n"
+      "  wall time (--progress SECONDS to change it, -q for none). --checkpoint-every\n"
+      "  writes the run's state every STEPS steps to DIR/checkpoints/NNNNNNNNNN.h5 (the\n"
+      "  step), keeping the last N (default 1), as *DATABASE_BINARY_RUNRSF does.\n"
+      "  demfem --version\n");
   return out == stdout ? 0 : 2;
 }
 
@@ -36,6 +39,7 @@ int main(int argc, char** argv) {
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage(stderr);
   std::string deck_path = argv[2], out_dir;
   double progress = 10.0;  // seconds between progress lines
+  long long checkpoint_every = 0, checkpoint_keep = 0;
   for (int k = 3; k < argc; ++k) {
     if (!std::strcmp(argv[k], "-o") && k + 1 < argc) {
       out_dir = argv[++k];
@@ -48,6 +52,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "demfem: --progress takes a positive number of seconds, not '%s'\n", argv[k]);
         return usage(stderr);
       }
+    } else if ((!std::strcmp(argv[k], "--checkpoint-every") || !std::strcmp(argv[k], "--keep")) &&
+               k + 1 < argc) {
+      const bool every = !std::strcmp(argv[k], "--checkpoint-every");
+      char* end = nullptr;
+      const long long n = std::strtoll(argv[++k], &end, 10);
+      if (*end != '\0' || end == argv[k] || n < 1) {
+        std::fprintf(stderr, "demfem: %s takes a positive whole number, not '%s'\n",
+                     every ? "--checkpoint-every" : "--keep", argv[k]);
+        return usage(stderr);
+      }
+      (every ? checkpoint_every : checkpoint_keep) = n;
     } else {
       std::fprintf(stderr, "demfem: unknown argument '%s'\n", argv[k]);
       return usage(stderr);
@@ -66,6 +81,13 @@ int main(int argc, char** argv) {
   opt.out_dir = out_dir;
   opt.progress_interval = progress;
   opt.log = stderr;
+  opt.checkpoint_every = checkpoint_every;
+  opt.checkpoint_keep = checkpoint_keep;
+  if (checkpoint_keep > 0 && checkpoint_every == 0 && deck.output.checkpoint_every == 0) {
+    std::fprintf(stderr,
+                 "demfem: --keep needs --checkpoint-every (or *DATABASE_BINARY_RUNRSF in the deck)\n");
+    return usage(stderr);
+  }
   const demfem::io::Summary s = demfem::io::run_case(std::move(deck), opt);
   if (s.status != "ok") {
     std::fprintf(stderr, "demfem: error: %s\n", s.message.c_str());
@@ -87,5 +109,7 @@ int main(int argc, char** argv) {
   std::string files;
   for (const std::string& f : s.files) files += (files.empty() ? "" : ", ") + f;
   std::printf("demfem: results in %s/ (%s)\n", out_dir.c_str(), files.c_str());
+  if (!s.checkpoint.empty())
+    std::printf("demfem: last checkpoint %s/%s\n", out_dir.c_str(), s.checkpoint.c_str());
   return 0;
 }

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+
+#include "demfem/io/checkpoint.hpp"
 
 namespace demfem::io {
 namespace {
@@ -129,6 +133,39 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     return finish(opt.out_dir, sum);
   }
 
+  // Checkpoints (*DATABASE_BINARY_RUNRSF or --checkpoint-every): refused at
+  // once for state they cannot hold yet, not after hours of a run.
+  const world::OutputSchedule& sched = world->output_schedule();
+  const int64_t every = opt.checkpoint_every > 0 ? opt.checkpoint_every : sched.checkpoint_every;
+  const int64_t keep = opt.checkpoint_keep > 0 ? opt.checkpoint_keep : sched.checkpoint_keep;
+  std::deque<std::string> checkpoints;  // written and kept, oldest first
+  if (every > 0) {
+    if (const std::string what = world->checkpoint_unsupported(); !what.empty()) {
+      sum.status = "error";
+      sum.code = Status::InvalidInput;
+      sum.message = "checkpoints every " + std::to_string(every) +
+                    " steps were asked for, but a checkpoint cannot hold the state of " + what +
+                    " yet (docs/keywords.md, *DATABASE_BINARY_RUNRSF): run without them";
+      return finish(opt.out_dir, sum);
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir + "/checkpoints", ec);
+  }
+  auto checkpoint = [&] {
+    const auto t0 = Clock::now();
+    char name[32];
+    std::snprintf(name, sizeof name, "checkpoints/%010lld.h5", static_cast<long long>(world->steps()));
+    write_checkpoint(opt.out_dir + "/" + name, *world);
+    sum.checkpoint = name;
+    checkpoints.push_back(opt.out_dir + "/" + name);
+    while (static_cast<int64_t>(checkpoints.size()) > keep) {
+      std::error_code ec;
+      std::filesystem::remove(checkpoints.front(), ec);
+      checkpoints.pop_front();
+    }
+    output_seconds += seconds_since(t0);
+  };
+
   // The first outputs were written before the loop: only the outputs
   // written inside it are taken off the loop's time.
   output_seconds = 0.0;
@@ -157,6 +194,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
         }
       last = world->outputs_due();
       if (last.any()) write_outputs(last);
+      if (every > 0 && world->steps() % every == 0) checkpoint();
       if (opt.progress_interval > 0.0 && seconds_since(t_report) >= opt.progress_interval) {
         t_report = Clock::now();
         progress_line(*world, t_begin, seconds_since(t_start));

@@ -13,6 +13,7 @@ const Layout kCurve = {{"LCID", 10}, {"SIDR", 10}, {"SFA", 10},   {"SFO", 10},
                        {"OFFA", 10}, {"OFFO", 10}, {"DATTYP", 10}};
 const Layout kCurvePoint = {{"A", 20}, {"O", 20}};
 const Layout kDatabase = {{"DT", 10}, {"BINARY", 10}, {"LCUR", 10}, {"IOOPT", 10}};
+const Layout kRunrsf = {{"CYCL", 10}, {"NR", 10}, {"BEAM", 10}, {"NPLTC", 10}, {"PSETID", 10}};
 const Layout kRegion1 = {{"ID", 10}, {"TYPE", 10}, {"DT", 10}};
 const Layout kRegion2 = {{"X1", 10}, {"Y1", 10}, {"Z1", 10}, {"X2", 10}, {"Y2", 10}, {"Z2", 10}, {"R", 10}};
 
@@ -36,6 +37,7 @@ bool RunKeywords::read(const KeywordBlock& b) {
       {"LOAD_BODY_Y", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 1); }},
       {"LOAD_BODY_Z", [](R& k, const KeywordBlock& kb) { k.body_load(kb, 2); }},
       {"DEMFEM_MEASURE_REGION", [](R& k, const KeywordBlock& kb) { k.measure_region(kb); }},
+      {"DATABASE_BINARY_RUNRSF", [](R& k, const KeywordBlock& kb) { k.runrsf(kb); }},
   };
   return dispatch(*this, table, b);
 }
@@ -71,6 +73,25 @@ void RunKeywords::database(const KeywordBlock& b, double& dt) {
   const CardFields f = fields(b, 0, kDatabase);
   dt = f.real(0, 0.0);
   if (dt < 0.0) fail(at(b, b.cards[0].line), "field DT must not be negative");
+}
+
+// *DATABASE_BINARY_RUNRSF: CYCL, NR (BEAM, NPLTC, PSETID of LS-DYNA's card
+// have no meaning here: refused when set, so nothing is silently dropped).
+void RunKeywords::runrsf(const KeywordBlock& b) {
+  need_cards(b, 1);
+  at_most_cards(b, 1);
+  const CardFields f = fields(b, 0, kRunrsf);
+  const Where w = at(b, b.cards[0].line);
+  world::OutputSchedule& out = model_.output;
+  out.checkpoint_every = f.integer(0, 0);
+  out.checkpoint_keep = f.integer(1, 0);
+  if (out.checkpoint_keep == 0) out.checkpoint_keep = 1;  // blank or 0: LS-DYNA's default
+  if (out.checkpoint_every == 0) fail(w, "field CYCL must be a positive number of steps between checkpoints");
+  for (size_t k = 2; k < kRunrsf.size(); ++k)
+    if (f.integer(k, 0) != 0)
+      fail(w, "field " + std::string(kRunrsf[k].name) +
+                  " is not supported (a checkpoint holds the whole state); leave it blank");
+  check(w, out.check());
 }
 
 // *DEMFEM_MEASURE_REGION (demfem extension): card 1 ID, TYPE (1 box, 2

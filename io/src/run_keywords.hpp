@@ -34,6 +34,7 @@ class RunKeywords : public KeywordFamily {
   void curve(const KeywordBlock& b, bool titled);
   void body_load(const KeywordBlock& b, int axis);
   void measure_region(const KeywordBlock& b);
+  void runrsf(const KeywordBlock& b);
 
   world::WorldModel& model_;
   std::vector<BodyLoadCard> body_cards_;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "demfem/io/deck.hpp"
+#include "demfem/io/run_case.hpp"
 #include "demfem/world/world.hpp"
 #include "support/io_support.hpp"
 
@@ -31,8 +32,9 @@ using Checkpoint = TempDir;
 // into a box of planar walls under a strong gravity (100 m/s^2: they land
 // within the test's few thousand steps): every kind of pair and wall
 // history is live when the checkpoint is taken.
-std::string pour_deck(int spheres = 80) {
-  return "*KEYWORD\n*CONTROL_TERMINATION\n1.0\n*CONTROL_DISCRETE_ELEMENT\n0.3,0.3,0.4,0.05\n"
+std::string pour_deck(const std::string& endtim = "1.0", int spheres = 80) {
+  return "*KEYWORD\n*CONTROL_TERMINATION\n" + endtim +
+         "\n*CONTROL_DISCRETE_ELEMENT\n0.3,0.3,0.4,0.05\n"
          "*DEMFEM_DE_MODEL\n1,0.5,0.1\n"
          "*MAT_ELASTIC\n1,2650.0,5.0e7,0.25\n*PART\nsand\n1,0,1\n"
          "*LOAD_BODY_Z\n0,100.0\n"
@@ -75,12 +77,17 @@ Bytes bytes_of(world::World& w) {
   return b;
 }
 
-void expect_same_state(world::World& a, world::World& b) {
+// Every field the same; with `physics_only`, the output clocks and the
+// forces recorded for the measurements left out (a world stepped without
+// writing its outputs keeps them due).
+void expect_same_state(world::World& a, world::World& b, bool physics_only = false) {
   const Bytes x = bytes_of(a), y = bytes_of(b);
   ASSERT_EQ(x.fields.size(), y.fields.size());
   for (size_t k = 0; k < x.fields.size(); ++k) {
-    EXPECT_EQ(x.fields[k].first, y.fields[k].first);
-    EXPECT_TRUE(x.fields[k].second == y.fields[k].second) << x.fields[k].first << " differs";
+    const std::string& name = x.fields[k].first;
+    EXPECT_EQ(name, y.fields[k].first);
+    if (physics_only && (name.rfind("clocks/", 0) == 0 || name.rfind("dem/record", 0) == 0)) continue;
+    EXPECT_TRUE(x.fields[k].second == y.fields[k].second) << name << " differs";
   }
 }
 
@@ -208,6 +215,76 @@ TEST_F(Checkpoint, StateItCannotHoldYetIsRefusedByName) {
     EXPECT_TRUE(contains(e.what(), "sources")) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "src.h5"));
+}
+
+// --- the run's checkpoints: *DATABASE_BINARY_RUNRSF, demfem run --checkpoint-every ---
+
+TEST(CheckpointDeck, DatabaseBinaryRunrsf) {
+  auto with_runrsf = [](const std::string& card) {
+    std::string d = pour_deck();
+    d.insert(d.find("*END"), "*DATABASE_BINARY_RUNRSF\n" + card + "\n");
+    return d;
+  };
+  const world::WorldModel m = parse_deck(with_runrsf("500,3"), "r.k");
+  EXPECT_EQ(m.output.checkpoint_every, 500);
+  EXPECT_EQ(m.output.checkpoint_keep, 3);
+  EXPECT_EQ(parse_deck(with_runrsf("500"), "r.k").output.checkpoint_keep, 1);  // NR blank: 1
+  EXPECT_EQ(parse_deck(pour_deck(), "r.k").output.checkpoint_every, 0);        // none
+  for (const auto& [card, says] :
+       {std::pair{"0,2", "field CYCL must be a positive number of steps"},
+        std::pair{"100,-1", "field NR must be at least 1"},
+        std::pair{"100,1,1", "field BEAM is not supported"}, std::pair{"-5", "field CYCL"}}) {
+    try {
+      parse_deck(with_runrsf(card), "r.k");
+      ADD_FAILURE() << card << " was read";
+    } catch (const Error& e) {
+      EXPECT_TRUE(contains(e.what(), "r.k")) << e.what();
+      EXPECT_TRUE(contains(e.what(), "DATABASE_BINARY_RUNRSF")) << e.what();
+      EXPECT_TRUE(contains(e.what(), says)) << e.what();
+    }
+  }
+}
+
+TEST_F(Checkpoint, RunWritesNumberedCheckpointsAndKeepsTheLastOnes) {
+  std::string deck = pour_deck("0.0099");  // about 2500 steps
+  deck.insert(deck.find("*END"), "*DATABASE_BINARY_RUNRSF\n1000,1\n");
+  RunOptions opt;
+  opt.out_dir = (dir / "run.out").string();
+  const Summary s = run_case(parse_deck(deck, (dir / "pour.k").string()), opt);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  ASSERT_GT(s.steps, 2000);
+  const fs::path cp = dir / "run.out" / "checkpoints";
+  EXPECT_FALSE(fs::exists(cp / "0000001000.h5"));  // NR = 1: the older one went
+  EXPECT_TRUE(fs::exists(cp / "0000002000.h5"));
+  EXPECT_EQ(s.checkpoint, "checkpoints/0000002000.h5");
+  // --checkpoint-every and --keep (the options) win over the deck's card.
+  opt.out_dir = (dir / "opt.out").string();
+  opt.checkpoint_every = 500;
+  opt.checkpoint_keep = 5;
+  ASSERT_EQ(run_case(parse_deck(deck, (dir / "pour.k").string()), opt).status, "ok");
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "opt.out" / "checkpoints")) files += e.is_regular_file();
+  EXPECT_EQ(files, 5u);  // 500 ... 2500
+  EXPECT_TRUE(fs::exists(dir / "opt.out" / "checkpoints" / "0000000500.h5"));
+
+  // The run's checkpoint is the state the world had at that step.
+  world::World at = pour(dir);
+  run(at, 2000);
+  world::World read = pour(dir);
+  read_checkpoint((cp / "0000002000.h5").string(), read);
+  expect_same_state(at, read, true);
+}
+
+TEST_F(Checkpoint, RunWithStateItCannotHoldIsRefusedBeforeItsFirstStep) {
+  const std::string deck = slurp(std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k");
+  RunOptions opt;
+  opt.out_dir = (dir / "b.out").string();
+  opt.checkpoint_every = 10;
+  const Summary s =
+      run_case(parse_deck(deck, std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k"), opt);
+  EXPECT_EQ(s.status, "error");
+  EXPECT_EQ(s.steps, 0);
+  EXPECT_TRUE(contains(s.message, "cannot hold the state of FE structures")) << s.message;
 }
 
 }  // namespace

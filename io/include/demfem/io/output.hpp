@@ -205,6 +205,7 @@ struct Summary {
   double injected_mass = 0.0;
   double removed_mass = 0.0;       // of the spheres that left the domain or the active region
   std::vector<std::string> files;  // the result files written (not written to summary.json)
+  std::string checkpoint;          // the last checkpoint written ("" none), relative to the output folder
 };
 
 void write_summary(const std::string& path, const Summary& s);  // throws Error(IoError)

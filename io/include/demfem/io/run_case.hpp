@@ -17,6 +17,10 @@ struct RunOptions {
   // cluster log alike; 0: none.
   double progress_interval = 0.0;
   std::FILE* log = nullptr;  // warnings and the closing lines; nullptr: silent
+  // A checkpoint every this many steps into out_dir/checkpoints/, the last
+  // `checkpoint_keep` kept (0: the deck's *DATABASE_BINARY_RUNRSF, if any).
+  int64_t checkpoint_every = 0;
+  int64_t checkpoint_keep = 0;
 };
 
 // Never throws: errors end the run with summary.status "error" and the

@@ -38,8 +38,14 @@ struct HostSurfaceSpec {
 struct OutputSchedule {
   double glstat_dt = 0.0;
   double d3plot_dt = 0.0;
-  // DT not negative.
+  // *DATABASE_BINARY_RUNRSF: a checkpoint every CYCL steps (0: none), the
+  // last NR kept (io/checkpoint.hpp; `demfem run --checkpoint-every`).
+  int64_t checkpoint_every = 0;
+  int64_t checkpoint_keep = 1;
+  // DT not negative; CYCL not negative; NR at least 1.
   FieldCheck check() const {
+    if (checkpoint_every < 0) return FieldError{"CYCL", "must not be negative"};
+    if (checkpoint_keep < 1) return FieldError{"NR", "must be at least 1"};
     return rule::first({rule::not_negative("DT", glstat_dt), rule::not_negative("DT", d3plot_dt)});
   }
 };
