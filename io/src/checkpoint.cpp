@@ -285,6 +285,15 @@ void write_checkpoint(const std::string& path, world::World& w) {
     }
     WritePass write(file.id, path);
     w.archive(write);
+    // The deck's files, so a restart builds the same model without them.
+    const std::vector<world::DeckSource>& sources = w.deck_sources();
+    std::string paths;
+    for (size_t k = 0; k < sources.size(); ++k) {
+      std::vector<uint8_t> text(sources[k].text.begin(), sources[k].text.end());
+      write(("model/source_" + std::to_string(k)).c_str(), text);
+      paths += sources[k].path + '\n';
+    }
+    write_string_attribute(file.id, "deck_files", paths, path);
     if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) fail(Status::IoError, path, "cannot flush " + tmp);
   }
   if (!sync_path(tmp, false)) fail(Status::IoError, path, "cannot sync " + tmp + ": " + std::strerror(errno));
@@ -320,6 +329,37 @@ void read_checkpoint(const std::string& path, world::World& w) {
   w.archive(load);
   AssignPass assign{load};
   w.archive(assign);
+}
+
+std::vector<world::DeckSource> read_checkpoint_deck(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(Status::IoError, path, "no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    fail(Status::IoError, path, "not an HDF5 file, or a truncated or damaged one");
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) fail(Status::IoError, path, "cannot be opened (a truncated or damaged file)");
+  if (read_string_attribute(file.id, "format") != kFormat)
+    fail(Status::InvalidInput, path, "not a demfem checkpoint");
+  const std::string paths = read_string_attribute(file.id, "deck_files");
+  std::vector<world::DeckSource> sources;
+  size_t at = 0;
+  while (at < paths.size()) {
+    const size_t eol = paths.find('\n', at);
+    sources.push_back({paths.substr(at, eol - at), {}});
+    at = eol == std::string::npos ? paths.size() : eol + 1;
+  }
+  if (sources.empty())
+    fail(Status::InvalidInput, path,
+         "holds no deck (a run built by calls): rebuild its model and read the state");
+  LoadPass load(file.id, path);
+  for (size_t k = 0; k < sources.size(); ++k) {
+    std::vector<uint8_t> text;
+    load(("model/source_" + std::to_string(k)).c_str(), text);
+    const std::vector<unsigned char>& buf = load.staged.back();
+    sources[k].text.assign(buf.begin(), buf.end());
+  }
+  return sources;
 }
 
 }  // namespace demfem::io

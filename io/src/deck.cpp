@@ -159,8 +159,9 @@ class DeckBuilder : public KeywordSink {
         bonds_(file),
         lab_(file) {}
 
-  world::WorldModel build(std::istream& in) {
-    read_keywords(in, *this, file_);
+  // `capture`: the deck's own lines as read (WorldModel::sources).
+  world::WorldModel build(std::istream& in, std::string* capture = nullptr) {
+    read_keywords(in, *this, file_, capture);
     return finish();
   }
 
@@ -296,15 +297,33 @@ class DeckBuilder : public KeywordSink {
 }  // namespace
 
 world::WorldModel parse_deck(std::string_view text, const std::string& file_name) {
-  std::istringstream in{std::string(text)};
-  return DeckBuilder(file_name).build(in);
+  return parse_deck_sources({{file_name, std::string(text)}}, false);
+}
+
+world::WorldModel parse_deck_sources(const std::vector<world::DeckSource>& sources, bool serve_includes) {
+  if (sources.empty()) throw Error(Status::InvalidInput, "no deck to read");
+  DeckBuilder builder(sources[0].path);
+  if (serve_includes) builder.serve = &sources;
+  std::istringstream in(sources[0].text);
+  world::WorldModel deck = builder.build(in);
+  if (serve_includes) {
+    deck.sources = sources;
+  } else {
+    deck.sources = {sources[0]};
+    deck.sources.insert(deck.sources.end(), builder.included.begin(), builder.included.end());
+  }
+  return deck;
 }
 
 world::WorldModel read_deck(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Status::IoError, path + ": cannot open the deck");
-  world::WorldModel deck = DeckBuilder(path).build(in);
+  DeckBuilder builder(path);
+  std::string text;
+  world::WorldModel deck = builder.build(in, &text);
   if (in.bad()) throw Error(Status::IoError, path + ": read error");
+  deck.sources = {{path, std::move(text)}};
+  deck.sources.insert(deck.sources.end(), builder.included.begin(), builder.included.end());
   return deck;
 }
 

@@ -9,7 +9,9 @@
 #include <fstream>
 #include <functional>
 #include <istream>
+#include <iterator>
 #include <limits>
+#include <sstream>
 
 namespace demfem::io {
 namespace {
@@ -236,9 +238,10 @@ bool bounded_line(std::istream& in, std::string& line, int line_no, const std::s
 namespace {
 
 // Reads one file of a deck (the deck itself or an included one) into the
-// sink; `chain` holds the files that include it, outermost first.
-void read_file(std::istream& in, KeywordSink& sink, const std::string* file,
-               std::vector<std::string>& chain) {
+// sink; `chain` holds the files that include it, outermost first; the lines
+// read go to `capture` too (when given), as the reader took them.
+void read_file(std::istream& in, KeywordSink& sink, const std::string* file, std::vector<std::string>& chain,
+               std::string* capture) {
   namespace fs = std::filesystem;
   auto include = [&](const Card& card) {
     const Where here{*file, "INCLUDE", card.line};
@@ -262,29 +265,51 @@ void read_file(std::istream& in, KeywordSink& sink, const std::string* file,
         key.rfind("/proc/", 0) == 0 || key.rfind("/sys/", 0) == 0 || key.rfind("/dev/", 0) == 0;
     if (kernel || (fs::exists(path, ec) && !fs::is_regular_file(path, ec)))
       throw Error(Status::InvalidInput, here.prefix() + "'" + card.text + "' is not a regular file");
-    std::ifstream included(path, std::ios::binary);
-    if (!included)
-      throw Error(Status::IoError, here.prefix() + "cannot open '" + card.text + "' (looked for " +
-                                       path.string() + ", relative to the including file)");
+    const std::string name = path.lexically_normal().string();
+    // From the texts a restart serves (a checkpoint's), or from the disk,
+    // kept for a checkpoint.
+    const world::DeckSource* served = nullptr;
+    if (sink.serve)
+      for (const world::DeckSource& s : *sink.serve)
+        if (s.path == name) served = &s;
+    if (sink.serve && !served)
+      throw Error(Status::IoError,
+                  here.prefix() + "'" + card.text + "' (" + name + ") is not among the deck's files");
     chain.push_back(key);
-    read_file(included, sink, sink.keep_file_name(path.lexically_normal().string()), chain);
-    if (included.bad()) throw Error(Status::IoError, path.string() + ": read error");
+    if (served) {
+      std::istringstream text(served->text);
+      read_file(text, sink, sink.keep_file_name(name), chain, nullptr);
+    } else {
+      std::ifstream included(path, std::ios::binary);
+      if (!included)
+        throw Error(Status::IoError, here.prefix() + "cannot open '" + card.text + "' (looked for " +
+                                         path.string() + ", relative to the including file)");
+      std::string text;
+      read_file(included, sink, sink.keep_file_name(name), chain, &text);
+      if (included.bad()) throw Error(Status::IoError, path.string() + ": read error");
+      sink.included.push_back({name, std::move(text)});
+    }
     chain.pop_back();
   };
   Splitter split(sink, file, include);
   std::string line;
-  for (int line_no = 1; bounded_line(in, line, line_no, *file); ++line_no)
+  for (int line_no = 1; bounded_line(in, line, line_no, *file); ++line_no) {
+    if (capture) {
+      capture->append(line);
+      capture->push_back('\n');
+    }
     if (!split.line(line)) return;
+  }
   split.finish();
 }
 
 }  // namespace
 
-void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file) {
+void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file, std::string* capture) {
   const std::string* name = sink.keep_file_name(file);
   std::error_code ec;
   std::vector<std::string> chain = {std::filesystem::weakly_canonical(file, ec).string()};
-  read_file(in, sink, name, chain);
+  read_file(in, sink, name, chain, capture);
 }
 
 std::vector<KeywordBlock> split_keywords(std::string_view text) {

@@ -217,6 +217,46 @@ TEST_F(Checkpoint, StateItCannotHoldYetIsRefusedByName) {
   EXPECT_FALSE(fs::exists(dir / "src.h5"));
 }
 
+TEST_F(Checkpoint, TheDeckTravelsWithTheCheckpointIncludesAndAll) {
+  // The walls in a file of their own, *INCLUDEd; the files removed after the
+  // checkpoint: the model comes from the checkpoint.
+  std::string deck = pour_deck();
+  const size_t w0 = deck.find("*RIGIDWALL_PLANAR"), w1 = deck.find("*DATABASE_GLSTAT");
+  write("walls.k", "*KEYWORD\n" + deck.substr(w0, w1 - w0) + "*END\n");
+  deck.replace(w0, w1 - w0, "*INCLUDE\nwalls.k\n");
+  const std::string main = write("pour.k", deck);
+  world::World whole(read_deck(main));
+  run(whole, 2 * kHalf);
+  world::World first(read_deck(main));
+  ASSERT_EQ(first.deck_sources().size(), 2u);
+  run(first, kHalf);
+  const std::string file = (dir / "c.h5").string();
+  write_checkpoint(file, first);
+  fs::remove(dir / "walls.k");
+  fs::remove(dir / "pour.k");
+  const std::vector<world::DeckSource> sources = read_checkpoint_deck(file);
+  ASSERT_EQ(sources.size(), 2u);
+  EXPECT_EQ(sources[0].path, main);
+  world::World resumed(parse_deck_sources(sources));
+  read_checkpoint(file, resumed);
+  run(resumed, kHalf);
+  expect_same_state(whole, resumed);
+  EXPECT_TRUE(sources[1].text.find("RIGIDWALL_PLANAR") != std::string::npos);  // the included file, as read
+
+  // A model built by calls has no deck to keep: its checkpoint's state is
+  // read into a World its host builds again.
+  world::WorldModel by_calls = parse_deck(pour_deck(), "p.k");
+  by_calls.sources.clear();
+  world::World w(std::move(by_calls));
+  write_checkpoint((dir / "calls.h5").string(), w);
+  try {
+    read_checkpoint_deck((dir / "calls.h5").string());
+    ADD_FAILURE() << "a deck was read from a checkpoint without one";
+  } catch (const Error& e) {
+    EXPECT_TRUE(contains(e.what(), "holds no deck")) << e.what();
+  }
+}
+
 // --- the run's checkpoints: *DATABASE_BINARY_RUNRSF, demfem run --checkpoint-every ---
 
 TEST(CheckpointDeck, DatabaseBinaryRunrsf) {

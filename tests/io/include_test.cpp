@@ -90,8 +90,14 @@ TEST_F(Include, AFileThatIncludesItselfIsRefused) {
 }
 
 TEST_F(Include, NestingDeeperThanTheLimitIsRefused) {
-  for (int k = 0; k < kMaxIncludeDepth + 2; ++k)
-    write("f" + std::to_string(k) + ".k", "*INCLUDE\nf" + std::to_string(k + 1) + ".k\n");
+  // (The names by +=: GCC 12 warns falsely, -Wrestrict, on "f" + to_string(k) here.)
+  auto name = [](int k) {
+    std::string s = "f";
+    s += std::to_string(k);
+    s += ".k";
+    return s;
+  };
+  for (int k = 0; k < kMaxIncludeDepth + 2; ++k) write(name(k), "*INCLUDE\n" + name(k + 1) + "\n");
   const std::string main = write("main.k", std::string(kHead) + "*INCLUDE\nf0.k\n*END\n");
   EXPECT_TRUE(contains(error_reading(main), "includes nest deeper than 16 files"));
 }

@@ -31,7 +31,7 @@ void add_host_parts(fem::Model& fm, const Particles& spheres, size_t sphere_part
                     std::vector<HostSurfaceSpec>& hosts, std::vector<uint32_t>& first_node);
 
 World::World(WorldModel m, coupling::BroadPhaseKind broad_phase)
-    : title_(std::move(m.title)), time_control_(m.time), output_(m.output) {
+    : title_(std::move(m.title)), time_control_(m.time), output_(m.output), sources_(std::move(m.sources)) {
   if (FieldCheck e = output_.check())
     throw Error(Status::InvalidInput,
                 "*DATABASE_GLSTAT / *DATABASE_BINARY_D3PLOT: field " + e->field + " " + e->rule);

@@ -10,6 +10,7 @@
 // order: a reader whose lists differ refuses the file before it reads a
 // value).
 #include <string>
+#include <vector>
 
 #include "demfem/world/world.hpp"
 
@@ -30,5 +31,11 @@ void write_checkpoint(const std::string& path, world::World& w);
 // both versions of demfem), a missing field, one of another type or length,
 // a checksum that fails — all before any value of w changes.
 void read_checkpoint(const std::string& path, world::World& w);
+
+// The deck's files a checkpoint keeps (World::deck_sources: the deck, then
+// what it includes), for io::parse_deck_sources: a restart's model without
+// the files. Refuses, naming the file, what read_checkpoint refuses and a
+// checkpoint of a model built by calls (it holds no deck).
+std::vector<world::DeckSource> read_checkpoint_deck(const std::string& path);
 
 }  // namespace demfem::io

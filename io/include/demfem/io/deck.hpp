@@ -14,5 +14,10 @@ namespace demfem::io {
 // cannot be read) whose message names the file, line and keyword.
 world::WorldModel read_deck(const std::string& path);
 world::WorldModel parse_deck(std::string_view text, const std::string& file_name);
+// The deck sources[0] with its includes taken from the rest of `sources`
+// (a checkpoint's WorldModel::sources: the same model without the files);
+// serve_includes false reads them from the disk.
+world::WorldModel parse_deck_sources(const std::vector<world::DeckSource>& sources,
+                                     bool serve_includes = true);
 
 }  // namespace demfem::io

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "demfem/base/status.hpp"
+#include "demfem/world/deck_source.hpp"
 
 namespace demfem::io {
 
@@ -52,6 +53,11 @@ class KeywordSink {
     files_.push_back(std::move(name));
     return &files_.back();
   }
+  // The text of every file an *INCLUDE read, by its name as the reader
+  // resolved it (a checkpoint keeps them so a restart needs no file), and,
+  // when `serve` is set, the texts an *INCLUDE takes instead of the disk's.
+  std::vector<world::DeckSource> included;
+  const std::vector<world::DeckSource>* serve = nullptr;
 
  private:
   std::deque<std::string> files_;
@@ -71,7 +77,9 @@ class KeywordSink {
 // file and its own line (KeywordBlock::file).
 inline constexpr size_t kMaxLineLength = 65536;
 inline constexpr int kMaxIncludeDepth = 16;
-void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file = {});
+// The lines read from `in` itself go to `capture` too (when given).
+void read_keywords(std::istream& in, KeywordSink& sink, const std::string& file = {},
+                   std::string* capture = nullptr);
 
 // The same for text in memory, every block buffered.
 std::vector<KeywordBlock> split_keywords(std::string_view text);

@@ -179,6 +179,8 @@ class World {
   const fem::Structure* fem() const { return fem_ ? &*fem_ : nullptr; }
   const std::vector<coupling::DeSurfaceCoupling>& couplings() const { return couplings_; }
   const std::string& title() const { return title_; }
+  // The deck's files the model was read from (WorldModel::sources).
+  const std::vector<DeckSource>& deck_sources() const { return sources_; }
   double time() const { return sim_->time(); }
   double dt() const { return sim_->dt(); }
   double stable_dt() const { return stable_dt_; }
@@ -276,6 +278,7 @@ class World {
   std::string title_;
   TimeControl time_control_;
   OutputSchedule output_;
+  std::vector<DeckSource> sources_;
   std::optional<Simulation> sim_;
   std::optional<fem::Structure> fem_;
   std::vector<coupling::DeSurfaceCoupling> couplings_;

@@ -14,6 +14,7 @@
 #include "demfem/core/particles.hpp"
 #include "demfem/coupling/definition.hpp"
 #include "demfem/fem/model.hpp"
+#include "demfem/world/deck_source.hpp"
 #include "demfem/world/preparation.hpp"
 #include "demfem/world/servo.hpp"
 
@@ -88,6 +89,9 @@ struct WorldModel {
   // of every step, not only of the steps a region is due.
   bool measure_any_step = false;
   std::vector<std::string> warnings;  // e.g. the list of ignored keywords
+  // The deck's files as read (io::read_deck): the deck first, then each file
+  // it includes; empty for a model built by calls.
+  std::vector<DeckSource> sources;
 };
 
 // The node ids of the spheres of a part (-1: all), ascending; the part
