@@ -1,5 +1,6 @@
 // The `demfem` command: runs an LS-DYNA-style keyword deck.
 //   demfem run DECK [-o DIR] [--progress SECONDS | -q] [--checkpoint-every STEPS [--keep N]]
+//   demfem restart CHECKPOINT [-o DIR] [--end-time T] [the same options]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,10 @@ int usage(std::FILE* out) {
       "  wall time (--progress SECONDS to change it, -q for none). --checkpoint-every\n"
       "  writes the run's state every STEPS steps to DIR/checkpoints/NNNNNNNNNN.h5 (the\n"
       "  step), keeping the last N (default 1), as *DATABASE_BINARY_RUNRSF does.\n"
+      "usage: demfem restart CHECKPOINT [-o DIR] [--end-time T] [the options above]\n"
+      "  Goes on with the run a checkpoint holds (its deck is in it), to its end time\n"
+      "  or T; the result files in DIR (default: the run's, above checkpoints/) go on\n"
+      "  from the checkpoint's time.\n"
       "  demfem --version\n");
   return out == stdout ? 0 : 2;
 }
@@ -36,13 +41,23 @@ int main(int argc, char** argv) {
     std::printf("demfem 0.1.0\n");
     return 0;
   }
-  if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage(stderr);
+  if (argc < 3 || (std::strcmp(argv[1], "run") != 0 && std::strcmp(argv[1], "restart") != 0))
+    return usage(stderr);
+  const bool restart = !std::strcmp(argv[1], "restart");
   std::string deck_path = argv[2], out_dir;
   double progress = 10.0;  // seconds between progress lines
+  double end_time = 0.0;   // restart --end-time: 0 keeps the deck's
   long long checkpoint_every = 0, checkpoint_keep = 0;
   for (int k = 3; k < argc; ++k) {
     if (!std::strcmp(argv[k], "-o") && k + 1 < argc) {
       out_dir = argv[++k];
+    } else if (restart && !std::strcmp(argv[k], "--end-time") && k + 1 < argc) {
+      char* end = nullptr;
+      end_time = std::strtod(argv[++k], &end);
+      if (*end != '\0' || !(end_time > 0.0) || !std::isfinite(end_time)) {
+        std::fprintf(stderr, "demfem: --end-time takes a positive time, not '%s'\n", argv[k]);
+        return usage(stderr);
+      }
     } else if (!std::strcmp(argv[k], "-q") || !std::strcmp(argv[k], "--quiet")) {
       progress = 0.0;
     } else if (!std::strcmp(argv[k], "--progress") && k + 1 < argc) {
@@ -68,27 +83,32 @@ int main(int argc, char** argv) {
       return usage(stderr);
     }
   }
-  if (out_dir.empty()) out_dir = demfem::io::default_output_dir(deck_path);
-
-  demfem::world::WorldModel deck;
-  try {
-    deck = demfem::io::read_deck(deck_path);
-  } catch (const demfem::Error& e) {
-    std::fprintf(stderr, "demfem: error: %s\n", e.what());
-    return 1;
-  }
   demfem::io::RunOptions opt;
   opt.out_dir = out_dir;
   opt.progress_interval = progress;
   opt.log = stderr;
   opt.checkpoint_every = checkpoint_every;
   opt.checkpoint_keep = checkpoint_keep;
-  if (checkpoint_keep > 0 && checkpoint_every == 0 && deck.output.checkpoint_every == 0) {
-    std::fprintf(stderr,
-                 "demfem: --keep needs --checkpoint-every (or *DATABASE_BINARY_RUNRSF in the deck)\n");
-    return usage(stderr);
+  demfem::io::Summary s;
+  if (restart) {
+    if (opt.out_dir.empty()) opt.out_dir = out_dir = demfem::io::restart_output_dir(deck_path);
+    s = demfem::io::restart_case(deck_path, opt, end_time);
+  } else {
+    if (out_dir.empty()) opt.out_dir = out_dir = demfem::io::default_output_dir(deck_path);
+    demfem::world::WorldModel deck;
+    try {
+      deck = demfem::io::read_deck(deck_path);
+    } catch (const demfem::Error& e) {
+      std::fprintf(stderr, "demfem: error: %s\n", e.what());
+      return 1;
+    }
+    if (checkpoint_keep > 0 && checkpoint_every == 0 && deck.output.checkpoint_every == 0) {
+      std::fprintf(stderr,
+                   "demfem: --keep needs --checkpoint-every (or *DATABASE_BINARY_RUNRSF in the deck)\n");
+      return usage(stderr);
+    }
+    s = demfem::io::run_case(std::move(deck), opt);
   }
-  const demfem::io::Summary s = demfem::io::run_case(std::move(deck), opt);
   if (s.status != "ok") {
     std::fprintf(stderr, "demfem: error: %s\n", s.message.c_str());
     std::fprintf(stderr, "demfem: partial results in %s\n", out_dir.c_str());

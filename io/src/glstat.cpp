@@ -2,13 +2,14 @@
 
 namespace demfem::io {
 
-GlstatWriter::GlstatWriter(const std::string& path)
+GlstatWriter::GlstatWriter(const std::string& path, Resume resume)
     : csv_(path,
            "time,step,dt,particles,contacts,kinetic_energy,rotational_energy,elastic_energy,"
            "wall_contacts,bridges,removed,rebuilds,fe_internal_energy,fe_kinetic_energy,fe_external_work,"
            "fe_hourglass_energy,fe_damping_energy,injected,injected_mass,removed_mass,bonds,broken_bonds,"
            "bond_released_energy,total_energy,external_work,dissipated_energy,capillary_energy,"
-           "surface_elastic_energy\n") {}
+           "surface_elastic_energy\n",
+           resume) {}
 
 void GlstatWriter::write(const world::World& world) {
   const Simulation& sim = world.dem();

@@ -4,30 +4,30 @@
 
 namespace demfem::io {
 
-OutputFiles::OutputFiles(const world::World& world, const std::string& dir) {
+OutputFiles::OutputFiles(const world::World& world, const std::string& dir, Resume resume) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(Status::IoError, dir + ": cannot create the output directory: " + ec.message());
-  glstat_ = std::make_unique<GlstatWriter>(dir + "/glstat.csv");
-  states_ = std::make_unique<StatesWriter>(dir);
+  glstat_ = std::make_unique<GlstatWriter>(dir + "/glstat.csv", resume);
+  states_ = std::make_unique<StatesWriter>(dir, resume);
   names_ = {"glstat.csv", "states.h5", "states.xdmf", "summary.json"};
   const fem::Structure* fe = world.fem();
   if (fe && !fe->rigid_bodies().empty()) {
-    rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv");
-    rbdout_ = std::make_unique<RbdoutWriter>(dir + "/rbdout.csv");
+    rbforc_ = std::make_unique<RbforcWriter>(dir + "/rbforc.csv", resume);
+    rbdout_ = std::make_unique<RbdoutWriter>(dir + "/rbdout.csv", resume);
     names_.insert(names_.end(), {"rbforc.csv", "rbdout.csv"});
   }
   if (!world.couplings().empty()) {
-    rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv");
+    rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv", resume);
     names_.push_back("rcforc.csv");
   }
   for (const MeasureRegion& r : world.measure_regions()) {
     names_.push_back("measure_" + std::to_string(r.id) + ".csv");
-    measures_.push_back(std::make_unique<MeasureWriter>(dir + "/" + names_.back()));
+    measures_.push_back(std::make_unique<MeasureWriter>(dir + "/" + names_.back(), resume));
   }
   for (const world::VolumeMeasure& v : world.volume_measures()) {
     names_.push_back("volume_" + std::to_string(v.id) + ".csv");
-    volumes_.push_back(std::make_unique<VolumeWriter>(dir + "/" + names_.back()));
+    volumes_.push_back(std::make_unique<VolumeWriter>(dir + "/" + names_.back(), resume));
   }
 }
 

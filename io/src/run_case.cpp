@@ -98,6 +98,38 @@ Summary run_case(world::WorldModel model, const RunOptions& opt) {
   return run_world(*world, opt);
 }
 
+Summary restart_case(const std::string& checkpoint, RunOptions opt, double end_time) {
+  Summary sum;
+  std::unique_ptr<world::World> world;
+  try {
+    world::WorldModel model = parse_deck_sources(read_checkpoint_deck(checkpoint));
+    if (end_time > 0.0) model.time.end_time = end_time;
+    world = std::make_unique<world::World>(std::move(model));
+    read_checkpoint(checkpoint, *world);
+  } catch (const Error& e) {
+    sum.status = "error";
+    sum.code = e.status();
+    sum.message = e.what();
+    return sum;
+  } catch (const std::exception& e) {
+    sum.status = "error";
+    sum.message = std::string("internal error: ") + e.what();
+    return sum;
+  }
+  if (opt.log)
+    std::fprintf(opt.log, "demfem: going on from %s at step %lld, t = %.6g\n", checkpoint.c_str(),
+                 static_cast<long long>(world->steps()), world->time());
+  opt.resume = true;
+  return run_world(*world, opt);
+}
+
+std::string restart_output_dir(const std::string& checkpoint) {
+  const std::filesystem::path folder = std::filesystem::path(checkpoint).parent_path();
+  if (folder.filename() == "checkpoints")
+    return folder.parent_path().empty() ? "." : folder.parent_path().string();
+  return folder.empty() ? "." : folder.string();
+}
+
 Summary run_world(world::World& world_, const RunOptions& opt) {
   world::World* world = &world_;
   Summary sum;
@@ -123,9 +155,11 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
   };
   const world::OutputsDue everything = world->all_outputs();
   try {
-    files = std::make_unique<OutputFiles>(*world, opt.out_dir);
+    Resume resume;
+    if (opt.resume) resume.after = world->time();
+    files = std::make_unique<OutputFiles>(*world, opt.out_dir, resume);
     sum.files = files->names();
-    write_outputs(everything);  // the start, whatever the schedule
+    if (!opt.resume) write_outputs(everything);  // the start, whatever the schedule
   } catch (const Error& e) {
     sum.status = "error";
     sum.code = e.status();

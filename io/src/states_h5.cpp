@@ -156,14 +156,60 @@ size_t write_bonds(hid_t state, const Bonds& bonds) {
 
 }  // namespace
 
-StatesWriter::StatesWriter(const std::string& dir) : dir_(dir) {
+StatesWriter::StatesWriter(const std::string& dir, Resume resume) : dir_(dir) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through return codes
   const std::string path = dir + "/states.h5";
+  if (resume.on() && H5Fis_hdf5(path.c_str()) > 0) {
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw Error(Status::IoError, path + ": cannot open to go on writing");
+    keep_states_up_to(resume);
+    return;
+  }
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw Error(Status::IoError, path + ": cannot create");
   const hid_t g = H5Gcreate2(file_, "states", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw Error(Status::IoError, path + ": cannot create /states");
   H5Gclose(g);
+}
+
+// The rows of a dataset of state `g` ("" or absent: 0).
+static size_t rows_of(hid_t g, const char* name) {
+  if (H5Lexists(g, name, H5P_DEFAULT) <= 0) return 0;
+  const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+  if (d < 0) return 0;
+  const hid_t sp = H5Dget_space(d);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return static_cast<size_t>(dims[0]);
+}
+
+void StatesWriter::keep_states_up_to(Resume resume) {
+  // The states in order while their time is kept; the first later one and
+  // all after it removed (written after the checkpoint).
+  bool dropping = false;
+  for (size_t k = 0;; ++k) {
+    const std::string name = "states/" + state_name(k);
+    if (H5Lexists(file_, "states", H5P_DEFAULT) <= 0 || H5Lexists(file_, name.c_str(), H5P_DEFAULT) <= 0)
+      break;
+    const hid_t g = H5Gopen2(file_, name.c_str(), H5P_DEFAULT);
+    double t = 0.0;
+    const hid_t ts = H5Dopen2(g, "time", H5P_DEFAULT);
+    const bool ok = ts >= 0 && H5Dread(ts, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &t) >= 0;
+    if (ts >= 0) H5Dclose(ts);
+    dropping = dropping || !ok || !resume.keeps(t);
+    if (!dropping) {
+      times_.push_back(t);
+      sizes_.push_back(rows_of(g, "id"));
+      fe_nodes_.push_back(rows_of(g, "nodes/id"));
+      fe_elements_.push_back(rows_of(g, "shells/id"));
+      bonds_.push_back(rows_of(g, "bonds/broken"));
+    }
+    H5Gclose(g);
+    if (dropping && H5Ldelete(file_, name.c_str(), H5P_DEFAULT) < 0)
+      throw Error(Status::IoError, dir_ + "/states.h5: cannot remove /" + name);
+  }
 }
 
 StatesWriter::~StatesWriter() {

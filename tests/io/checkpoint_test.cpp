@@ -327,5 +327,67 @@ TEST_F(Checkpoint, RunWithStateItCannotHoldIsRefusedBeforeItsFirstStep) {
   EXPECT_TRUE(contains(s.message, "cannot hold the state of FE structures")) << s.message;
 }
 
+// --- demfem restart: the run goes on, its result files with it ---
+
+// The datasets of a state of states.h5, as bytes.
+std::vector<double> state_positions(const fs::path& h5, const std::string& state) {
+  const hid_t f = H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  std::vector<double> x;
+  const std::string name = "states/" + state + "/position";
+  if (f >= 0 && H5Lexists(f, "states", H5P_DEFAULT) > 0 &&
+      H5Lexists(f, ("states/" + state).c_str(), H5P_DEFAULT) > 0) {
+    const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+    const hid_t sp = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(sp, dims, nullptr);
+    x.resize(static_cast<size_t>(dims[0] * 3));
+    if (!x.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+    H5Sclose(sp);
+    H5Dclose(d);
+  }
+  if (f >= 0) H5Fclose(f);
+  return x;
+}
+
+TEST_F(Checkpoint, RestartedFromAnEarlierCheckpointTheResultFilesAreTheWholeRunsByteForByte) {
+  // The whole run, a checkpoint every 1000 steps, all kept: what a run
+  // killed after step 1000 would have left, and more (the rows and states
+  // written after the checkpoint, which the restart must drop and write
+  // again).
+  std::string deck = pour_deck("0.0099");
+  deck.insert(deck.find("*END"), "*DATABASE_BINARY_D3PLOT\n0.002\n*DATABASE_BINARY_RUNRSF\n1000,10\n");
+  const std::string main = write("pour.k", deck);
+  RunOptions opt;
+  opt.out_dir = (dir / "whole.out").string();
+  ASSERT_EQ(run_case(read_deck(main), opt).status, "ok");
+  fs::copy(dir / "whole.out", dir / "resumed.out", fs::copy_options::recursive);
+  fs::remove(dir / "pour.k");  // the checkpoint holds the deck
+
+  const std::string cp = (dir / "resumed.out" / "checkpoints" / "0000001000.h5").string();
+  EXPECT_EQ(restart_output_dir(cp), (dir / "resumed.out").string());
+  RunOptions again;
+  again.out_dir = restart_output_dir(cp);
+  const Summary s = restart_case(cp, again);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  for (const char* f : {"glstat.csv", "measure_1.csv", "states.xdmf"})
+    EXPECT_EQ(slurp(dir / "resumed.out" / f), slurp(dir / "whole.out" / f)) << f;
+  for (const char* state : {"000000", "000002", "000005"})
+    EXPECT_EQ(state_positions(dir / "resumed.out" / "states.h5", state),
+              state_positions(dir / "whole.out" / "states.h5", state))
+        << state;
+  // --end-time goes on past the deck's: one more state, the rows after it.
+  RunOptions longer;
+  longer.out_dir = (dir / "longer.out").string();
+  fs::copy(dir / "whole.out", dir / "longer.out", fs::copy_options::recursive);
+  const Summary l =
+      restart_case((dir / "longer.out" / "checkpoints" / "0000002000.h5").string(), longer, 0.012);
+  ASSERT_EQ(l.status, "ok") << l.message;
+  EXPECT_NEAR(l.end_time, 0.012, 1e-5);
+  // A damaged checkpoint: an error summary naming it, nothing run.
+  const Summary bad = restart_case((dir / "none.h5").string(), again);
+  EXPECT_EQ(bad.status, "error");
+  EXPECT_TRUE(contains(bad.message, "none.h5")) << bad.message;
+}
+
 }  // namespace
 }  // namespace demfem::io

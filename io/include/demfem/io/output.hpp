@@ -1,8 +1,10 @@
 #pragma once
 // Result files of a run: glstat.csv (global statistics), states.h5 with
 // states.xdmf beside it (particle states for ParaView), summary.json.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,11 +16,24 @@
 
 namespace demfem::io {
 
+// Where a resumed run's outputs go on (demfem restart): the rows and states
+// up to `after` (the checkpoint's time) are kept, later ones (written by the
+// run after its checkpoint, before it stopped) dropped, new ones appended.
+// NaN: a new run (the files are written anew).
+struct Resume {
+  double after = std::numeric_limits<double>::quiet_NaN();
+  bool on() const { return !std::isnan(after); }
+  // A time read back from a file (printed to 10 digits) at or before `after`.
+  bool keeps(double t) const { return t <= after + 1e-9 * std::fabs(after) + 1e-300; }
+};
+
 // A CSV file of the writers below: opened with its header line, flushed
-// after each output (a run killed midway keeps every row written).
+// after each output (a run killed midway keeps every row written). Resumed,
+// an existing file keeps its header and the rows whose time (the first
+// column) Resume keeps.
 class CsvFile {
  public:
-  CsvFile(const std::string& path, const char* header);  // throws Error(IoError)
+  CsvFile(const std::string& path, const char* header, Resume resume = {});  // throws Error(IoError)
   ~CsvFile();
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
@@ -41,7 +56,7 @@ class CsvFile {
 // capillary_energy,surface_elastic_energy.
 class GlstatWriter {
  public:
-  explicit GlstatWriter(const std::string& path);  // throws Error(IoError)
+  explicit GlstatWriter(const std::string& path, Resume resume = {});  // throws Error(IoError)
   void write(const world::World& world);
 
  private:
@@ -53,8 +68,8 @@ class GlstatWriter {
 // constraint reactions), the moment about its centre of mass.
 class RbforcWriter {
  public:
-  explicit RbforcWriter(const std::string& path)
-      : csv_(path, "time,pid,fx,fy,fz,mx,my,mz\n") {}  // throws Error(IoError)
+  explicit RbforcWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,pid,fx,fy,fz,mx,my,mz\n", resume) {}  // throws Error(IoError)
   void write(const fem::Structure& fem);
 
  private:
@@ -66,8 +81,8 @@ class RbforcWriter {
 // angular velocity (the leapfrog values, half a step before t).
 class RbdoutWriter {
  public:
-  explicit RbdoutWriter(const std::string& path)
-      : csv_(path, "time,pid,x,y,z,vx,vy,vz,wx,wy,wz\n") {}  // throws Error(IoError)
+  explicit RbdoutWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,pid,x,y,z,vx,vy,vz,wx,wy,wz\n", resume) {}  // throws Error(IoError)
   void write(const fem::Structure& fem);
 
  private:
@@ -79,8 +94,8 @@ class RbdoutWriter {
 // spheres put on the part (`surface` is the part id).
 class RcforcWriter {
  public:
-  explicit RcforcWriter(const std::string& path)
-      : csv_(path, "time,surface,fx,fy,fz\n") {}  // throws Error(IoError)
+  explicit RcforcWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,surface,fx,fy,fz\n", resume) {}  // throws Error(IoError)
   void write(double time, const std::vector<coupling::DeSurfaceCoupling>& couplings);
 
  private:
@@ -93,9 +108,9 @@ class RcforcWriter {
 // positive).
 class MeasureWriter {
  public:
-  explicit MeasureWriter(const std::string& path)
-      : csv_(path, "time,spheres,solid_fraction,coordination,coordination_mech,sxx,syy,szz,sxy,syz,szx\n") {
-  }  // throws Error(IoError)
+  explicit MeasureWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,spheres,solid_fraction,coordination,coordination_mech,sxx,syy,szz,sxy,syz,szx\n",
+             resume) {}  // throws Error(IoError)
   void write(const Measurement& m);
 
  private:
@@ -107,8 +122,8 @@ class MeasureWriter {
 // half the elements' thicknesses, the surface's area.
 class VolumeWriter {
  public:
-  explicit VolumeWriter(const std::string& path)
-      : csv_(path, "time,volume,inner_volume,area\n") {}  // throws Error(IoError)
+  explicit VolumeWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,volume,inner_volume,area\n", resume) {}  // throws Error(IoError)
   void write(double time, const fem::EnclosedVolume& v);
 
  private:
@@ -128,7 +143,9 @@ class VolumeWriter {
 // draws them as lines between the spheres.
 class StatesWriter {
  public:
-  explicit StatesWriter(const std::string& dir);  // throws Error(IoError)
+  // Resumed, an existing states.h5 keeps the states Resume keeps (the
+  // later ones are removed) and the new ones follow them.
+  explicit StatesWriter(const std::string& dir, Resume resume = {});  // throws Error(IoError)
   ~StatesWriter();
   StatesWriter(const StatesWriter&) = delete;
   StatesWriter& operator=(const StatesWriter&) = delete;
@@ -142,6 +159,7 @@ class StatesWriter {
   std::vector<double> times_;
   std::vector<size_t> sizes_;
   std::vector<size_t> fe_nodes_, fe_elements_, bonds_;
+  void keep_states_up_to(Resume resume);
 };
 
 // The result files of a run in one directory: glstat.csv, states.h5 +
@@ -152,7 +170,7 @@ class StatesWriter {
 class OutputFiles {
  public:
   // Creates the directory and opens the files (throws Error(IoError)).
-  OutputFiles(const world::World& world, const std::string& dir);
+  OutputFiles(const world::World& world, const std::string& dir, Resume resume = {});
   ~OutputFiles();
   OutputFiles(const OutputFiles&) = delete;
   OutputFiles& operator=(const OutputFiles&) = delete;

@@ -21,6 +21,10 @@ struct RunOptions {
   // `checkpoint_keep` kept (0: the deck's *DATABASE_BINARY_RUNRSF, if any).
   int64_t checkpoint_every = 0;
   int64_t checkpoint_keep = 0;
+  // The world was read from a checkpoint (demfem restart): the result files
+  // in out_dir go on from its time (Resume), and the outputs of that time,
+  // written by the run before, are not written again.
+  bool resume = false;
 };
 
 // Never throws: errors end the run with summary.status "error" and the
@@ -31,6 +35,17 @@ Summary run_case(world::WorldModel model, const RunOptions& options);
 // The same for a world already built (and maybe stepped): from its time to
 // its end time, with the output of its schedule from its time on.
 Summary run_world(world::World& world, const RunOptions& options);
+
+// Goes on with the run a checkpoint holds (io/checkpoint.hpp): its model
+// from the deck it keeps, its state, to the deck's end time or `end_time`
+// (> 0), the result files in options.out_dir going on from its time
+// (RunOptions::resume). Never throws: a refused checkpoint is an error summary.
+Summary restart_case(const std::string& checkpoint, RunOptions options, double end_time = 0.0);
+
+// Where a restart's results go by default: the run's folder, the one above
+// checkpoints/ ("run.out/checkpoints/0000001000.h5" -> "run.out"), else the
+// checkpoint's own folder.
+std::string restart_output_dir(const std::string& checkpoint);
 
 // The deck's name with `.out`: "runs/box.k" -> "runs/box.out".
 std::string default_output_dir(const std::string& deck_path);
