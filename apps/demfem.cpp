@@ -1,7 +1,12 @@
 // The `demfem` command: runs an LS-DYNA-style keyword deck.
 //   demfem run DECK [-o DIR] [--progress SECONDS | -q] [--checkpoint-every STEPS [--keep N]]
 //   demfem restart CHECKPOINT [-o DIR] [--end-time T] [the same options]
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +16,40 @@
 #include "demfem/io/run_case.hpp"
 
 namespace {
+
+// SIGTERM (a cluster's wall-time signal) or SIGINT (Ctrl-C): the first asks
+// the run to stop after its step with a checkpoint (RunOptions::stop); a
+// second one stops the process at once. A second one within a second of the
+// first is the same request sent twice (timeout(1) and schedulers signal the
+// process and then its process group), not a second request.
+volatile std::sig_atomic_t stop_requested = 0;
+timespec first_signal{};
+
+extern "C" void on_stop_signal(int sig) {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  if (stop_requested) {
+    if (now.tv_sec - first_signal.tv_sec < 1 ||
+        (now.tv_sec - first_signal.tv_sec == 1 && now.tv_nsec < first_signal.tv_nsec))
+      return;
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  first_signal = now;
+  stop_requested = 1;
+  const char msg[] = "demfem: stopping after this step (a second signal stops at once)\n";
+  const ssize_t ignored = ::write(2, msg, sizeof msg - 1);
+  (void)ignored;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+}
 
 int usage(std::FILE* out) {
   std::fprintf(
@@ -29,6 +68,8 @@ int usage(std::FILE* out) {
       "  Goes on with the run a checkpoint holds (its deck is in it), to its end time\n"
       "  or T; the result files in DIR (default: the run's, above checkpoints/) go on\n"
       "  from the checkpoint's time.\n"
+      "  SIGTERM or SIGINT (Ctrl-C) stops a run after its step with a checkpoint and\n"
+      "  exit status 3, naming it; a second one (a second later or more) stops at once.\n"
       "  demfem --version\n");
   return out == stdout ? 0 : 2;
 }
@@ -89,6 +130,8 @@ int main(int argc, char** argv) {
   opt.log = stderr;
   opt.checkpoint_every = checkpoint_every;
   opt.checkpoint_keep = checkpoint_keep;
+  opt.stop = &stop_requested;
+  install_stop_handlers();
   demfem::io::Summary s;
   if (restart) {
     if (opt.out_dir.empty()) opt.out_dir = out_dir = demfem::io::restart_output_dir(deck_path);
@@ -108,6 +151,10 @@ int main(int argc, char** argv) {
       return usage(stderr);
     }
     s = demfem::io::run_case(std::move(deck), opt);
+  }
+  if (s.status == "stopped") {
+    std::fprintf(stderr, "demfem: %s\n", s.message.c_str());
+    return 3;
   }
   if (s.status != "ok") {
     std::fprintf(stderr, "demfem: error: %s\n", s.message.c_str());

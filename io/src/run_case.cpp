@@ -228,7 +228,29 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
         }
       last = world->outputs_due();
       if (last.any()) write_outputs(last);
-      if (every > 0 && world->steps() % every == 0) checkpoint();
+      const bool due = every > 0 && world->steps() % every == 0;
+      if (due) checkpoint();
+      if (opt.stop && *opt.stop) {
+        sum.status = "stopped";
+        const std::string what = world->checkpoint_unsupported();
+        if (what.empty()) {
+          if (!due) {
+            if (every == 0) {
+              std::error_code ec;
+              std::filesystem::create_directories(opt.out_dir + "/checkpoints", ec);
+            }
+            checkpoint();
+          }
+          sum.message = "stopped on request at step " + std::to_string(world->steps()) +
+                        ", t = " + std::to_string(world->time()) + "; checkpoint " + opt.out_dir + "/" +
+                        sum.checkpoint + " (demfem restart " + opt.out_dir + "/" + sum.checkpoint +
+                        " goes on)";
+        } else {
+          sum.message = "stopped on request at step " + std::to_string(world->steps()) +
+                        "; no checkpoint: a checkpoint cannot hold the state of " + what + " yet";
+        }
+        break;
+      }
       if (opt.progress_interval > 0.0 && seconds_since(t_report) >= opt.progress_interval) {
         t_report = Clock::now();
         progress_line(*world, t_begin, seconds_since(t_start));
@@ -249,7 +271,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     // the last finite one is the one written at its interval.
     if (sum.status == "ok")
       write_outputs(everything.except(last));
-    else if (sim->state_finite())
+    else if (sum.status == "error" && sim->state_finite())
       write_outputs(everything);
     // A preparation run leaves its specimen, if it reached its target.
     if (sum.status == "ok" && world->has_expansion()) {

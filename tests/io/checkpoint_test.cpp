@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -387,6 +389,35 @@ TEST_F(Checkpoint, RestartedFromAnEarlierCheckpointTheResultFilesAreTheWholeRuns
   const Summary bad = restart_case((dir / "none.h5").string(), again);
   EXPECT_EQ(bad.status, "error");
   EXPECT_TRUE(contains(bad.message, "none.h5")) << bad.message;
+}
+
+// SIGTERM to the demfem command mid-run: it finishes its step, writes a
+// checkpoint, exits with status 3 naming it; demfem restart ends the run in
+// the result files of the run that was not stopped, byte for byte.
+TEST_F(Checkpoint, SigtermStopsWithACheckpointThatResumesToTheUninterruptedRun) {
+  std::string deck = pour_deck("0.4");  // about 100 000 steps: a second or more
+  deck.insert(deck.find("*END"), "*DATABASE_BINARY_D3PLOT\n0.05\n");
+  const std::string main = write("pour.k", deck);
+  const std::string bin = DEMFEM_BINARY;
+  ASSERT_EQ(
+      std::system((bin + " run " + main + " -q -o " + (dir / "whole").string() + " > /dev/null").c_str()), 0);
+  const std::string stopped = (dir / "stopped").string();
+  const int rc = std::system(("timeout --preserve-status -s TERM 0.3 " + bin + " run " + main + " -q -o " +
+                              stopped + " > /dev/null 2> " + (dir / "stopped.log").string())
+                                 .c_str());
+  ASSERT_TRUE(WIFEXITED(rc)) << rc;
+  ASSERT_EQ(WEXITSTATUS(rc), 3) << "the run ended before the signal? " << slurp(dir / "stopped.log");
+  const std::string log = slurp(dir / "stopped.log");
+  EXPECT_TRUE(contains(log, "stopped on request at step")) << log;
+  EXPECT_TRUE(contains(log, "checkpoints/")) << log;
+  std::string checkpoint;
+  for (const auto& e : fs::directory_iterator(fs::path(stopped) / "checkpoints"))
+    checkpoint = e.path().string();
+  ASSERT_FALSE(checkpoint.empty());
+  EXPECT_TRUE(contains(log, checkpoint)) << log;
+  ASSERT_EQ(std::system((bin + " restart " + checkpoint + " -q > /dev/null").c_str()), 0);
+  for (const char* f : {"glstat.csv", "measure_1.csv", "states.xdmf"})
+    EXPECT_EQ(slurp(fs::path(stopped) / f), slurp(dir / "whole" / f)) << f;
 }
 
 }  // namespace

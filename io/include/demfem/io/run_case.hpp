@@ -1,6 +1,7 @@
 #pragma once
 // Runs a deck to its end time, writing the result files into a directory:
 // what `demfem run` does, as a library call (tests and hosts use it too).
+#include <csignal>
 #include <cstdio>
 #include <string>
 
@@ -25,6 +26,13 @@ struct RunOptions {
   // in out_dir go on from its time (Resume), and the outputs of that time,
   // written by the run before, are not written again.
   bool resume = false;
+  // Set (by the demfem command's SIGTERM / SIGINT handler) to ask the run to
+  // stop: it finishes its step, writes a checkpoint when it can hold the
+  // state (whether or not checkpoints were asked for), closes its result
+  // files as they stand (no extra row or state: a restart continues them
+  // exactly) and returns with status "stopped", the message naming the
+  // checkpoint. The library never installs a handler itself.
+  const volatile std::sig_atomic_t* stop = nullptr;
 };
 
 // Never throws: errors end the run with summary.status "error" and the
