@@ -511,10 +511,6 @@ Vec3 Simulation::angular_momentum() const {
   return s;
 }
 
-std::string Simulation::checkpoint_unsupported() const {
-  if (!injectors_.empty()) return "sources (*DEFINE_DE_INJECTION)";
-  if (!bonds_.empty() || !model_.bonds.empty()) return "bonds";
-  return "";
-}
+std::string Simulation::checkpoint_unsupported() const { return ""; }
 
 }  // namespace demfem

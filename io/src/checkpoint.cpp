@@ -329,6 +329,7 @@ void read_checkpoint(const std::string& path, world::World& w) {
   w.archive(load);
   AssignPass assign{load};
   w.archive(assign);
+  w.restored();
 }
 
 std::vector<world::DeckSource> read_checkpoint_deck(const std::string& path) {

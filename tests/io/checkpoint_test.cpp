@@ -205,18 +205,70 @@ TEST_F(Checkpoint, DamagedOrForeignFilesAreRefusedAndChangeNothing) {
 }
 
 TEST_F(Checkpoint, StateItCannotHoldYetIsRefusedByName) {
-  std::string deck = pour_deck();
-  deck.insert(deck.find("*END"),
-              "*DEFINE_DE_INJECTION\n1,0,0.006,0.006,0.02,0.008,0.008,0\n"
-              "0.01,0.0008,0.001,0,0,-0.5,0.0\n");
-  world::World w(parse_deck(deck, (dir / "src.k").string()));
+  const std::string balloon = std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k";
+  world::World w(read_deck(balloon));
   try {
-    write_checkpoint((dir / "src.h5").string(), w);
-    ADD_FAILURE() << "a run with a source was written";
+    write_checkpoint((dir / "fe.h5").string(), w);
+    ADD_FAILURE() << "a run with FE structures was written";
   } catch (const Error& e) {
-    EXPECT_TRUE(contains(e.what(), "sources")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "FE structures")) << e.what();
   }
-  EXPECT_FALSE(fs::exists(dir / "src.h5"));
+  EXPECT_FALSE(fs::exists(dir / "fe.h5"));
+}
+
+// 2N steps, and N + checkpoint + a World from the checkpoint's deck + N.
+void expect_restart_exact(const fs::path& dir, const std::string& deck, int half) {
+  const std::string main = (dir / "deck.k").string();
+  std::ofstream(main) << deck;
+  world::World whole(read_deck(main));
+  run(whole, 2 * half);
+  world::World first(read_deck(main));
+  run(first, half);
+  const std::string file = (dir / "half.h5").string();
+  write_checkpoint(file, first);
+  world::World resumed(parse_deck_sources(read_checkpoint_deck(file)));
+  read_checkpoint(file, resumed);
+  run(resumed, half);
+  expect_same_state(whole, resumed);
+}
+
+TEST_F(Checkpoint, ASourceAndASinkResumeExactly) {
+  // A source throwing spheres up from z = 12 mm over the whole run (its
+  // random stream drawn on after the checkpoint) and a sink, the active
+  // region ending at 12.5 mm: the thrown spheres leave it and are removed.
+  std::string deck = pour_deck("1.0", 30);
+  deck.insert(
+      deck.find("*END"),
+      "*DEFINE_DE_INJECTION\n1,0,0.006,0.006,0.012,0.008,0.008,0\n"
+      "0.05,0.0008,0.001,0,0,0.5,0.0\n0,11\n"
+      "*DEFINE_BOX\n5,-0.001,0.013,-0.001,0.013,-0.001,0.0125\n*DEFINE_DE_ACTIVE_REGION\n5,1,0,0,0\n");
+  world::World probe(parse_deck(deck, "p.k"));
+  run(probe, 3000);
+  const int64_t injected = probe.dem().injected(), removed = probe.dem().removed();
+  run(probe, 3000);
+  // Spheres poured and removed before and after the checkpoint's step.
+  ASSERT_GT(injected, 0);
+  ASSERT_GT(removed, 0);
+  ASSERT_GT(probe.dem().injected(), injected);
+  ASSERT_GT(probe.dem().removed(), removed);
+  expect_restart_exact(dir, deck, 3000);
+}
+
+TEST_F(Checkpoint, BondsBreakingAcrossTheCheckpointResumeExactly) {
+  // The poured spheres bonded to their neighbours within a gap of 0.3 mm
+  // (113 weak bonds): 12 break in the first 1300 steps, 20 by 2600, as the
+  // clusters land: before and after the checkpoint.
+  std::string deck = pour_deck();
+  deck.insert(deck.find("*END"), "*DEFINE_DE_BOND\n1,3,1,0\n1e7,0.5,2e4,2e4,0.8,0.1,-1,-0.3e-3\n");
+  world::World probe(parse_deck(deck, "b.k"));
+  const int64_t formed = probe.dem().bonds().stats().intact;
+  ASSERT_GT(formed, 20);
+  run(probe, 1500);
+  const int64_t broken_half = probe.dem().bonds().stats().broken;
+  run(probe, 1500);
+  ASSERT_GT(broken_half, 0);
+  ASSERT_GT(probe.dem().bonds().stats().broken, broken_half);  // breaks after the checkpoint's step too
+  expect_restart_exact(dir, deck, 1500);
 }
 
 TEST_F(Checkpoint, TheDeckTravelsWithTheCheckpointIncludesAndAll) {

@@ -84,6 +84,28 @@ class Bonds {
 
   const BondStats& stats() const { return stats_; }
 
+  // The bonds' run state (base/state_archive.hpp); the constants are formed
+  // again from the model at the start. After a read, restored() rebuilds
+  // what follows from it.
+  template <class A>
+  void archive(A& a) {
+    a("a", a_);
+    a("b", b_);
+    a("fn", fn_);
+    a("mn", mn_);
+    a("fs", fs_);
+    a("ms", ms_);
+    a("broken", broken_);
+    a("sigma", sigma_);
+    a("tau", tau_);
+    a("changed", changed_);
+    a("stats/intact", stats_.intact);
+    a("stats/broken", stats_.broken);
+    a("stats/released_energy", stats_.released_energy);
+    a("stats/elastic_energy", stats_.elastic_energy);
+  }
+  void restored() { rebuild_intact_pairs(); }
+
   // Per bond, for output: the spheres' local indices and ids, 0 while
   // intact (1 broken, 2 gone with a sphere), the normal and shear stress
   // (sigma, tau above; a moduli bond's forces over pi min(r1, r2)^2) of the

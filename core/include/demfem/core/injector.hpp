@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "demfem/base/state_archive.hpp"
 #include "demfem/core/model.hpp"
 #include "demfem/core/particles.hpp"
 
@@ -27,7 +28,11 @@ class RandomStream {
     return z ^ (z >> 31);
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double normal();                                                            // mean 0, deviation 1
+  template <class A>                                                          // base/state_archive.hpp
+  void archive(A& a) {
+    a("state", state_);
+  }
+  double normal();  // mean 0, deviation 1
 
  private:
   uint64_t state_;
@@ -52,6 +57,19 @@ class Injector {
   int64_t failed_placements() const { return failed_; }
   // The time between two events.
   double interval() const { return interval_; }
+
+  // The injection's run state (base/state_archive.hpp): its random stream
+  // where it stands, the next event, the radius drawn ahead, the totals.
+  template <class A>
+  void archive(A& a) {
+    auto r = prefixed(a, "random/");
+    rng_.archive(r);
+    a("next_event", next_event_);
+    a("next_r", next_r_);
+    a("mass", mass_);
+    a("count", count_);
+    a("failed", failed_);
+  }
 
  private:
   double draw_radius();

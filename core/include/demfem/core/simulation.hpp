@@ -164,9 +164,10 @@ class Simulation {
 
   // The run state (base/state_archive.hpp): the spheres, their lists and
   // histories, the counters, clocks and accumulators, as the integrator
-  // keeps them (velocities at the half step once started). What the model
-  // gives (laws, walls, the domain, the skin) is not listed. Sources and
-  // bonds are not listed yet: checkpoint_unsupported() names them.
+  // keeps them (velocities at the half step once started), the sources'
+  // random streams and totals, the bonds' forces and breaks. What the model
+  // gives (laws, walls, the domain, the skin, the bonds' constants) is not
+  // listed.
   template <class A>
   void archive(A& a) {
     a("time", time_);
@@ -221,7 +222,15 @@ class Simulation {
     nl_.archive(nl);
     auto wc = prefixed(a, "wall_contacts/");
     wc_.archive(wc);
+    for (size_t k = 0; k < injectors_.size(); ++k) {
+      auto in = prefixed(a, "sources/" + std::to_string(k) + "/");
+      injectors_[k].archive(in);
+    }
+    auto bonds = prefixed(a, "bonds/");
+    bonds_.archive(bonds);
   }
+  // After a checkpoint was read into the state: what follows from it.
+  void restored() { bonds_.restored(); }
   // What of this run a checkpoint cannot hold yet ("" when it holds all).
   std::string checkpoint_unsupported() const;
   // From the synchronous velocities.

@@ -217,9 +217,11 @@ class World {
     auto dem = prefixed(a, "dem/");
     sim_->archive(dem);
   }
+  // After a checkpoint was read into the state (io::read_checkpoint).
+  void restored() { sim_->restored(); }
   // What of this run a checkpoint cannot hold yet ("" when it holds all):
-  // FE structures, couplings, host surfaces, servos, growth, sources and
-  // bonds are the next steps of the issue "Checkpoint and restart".
+  // FE structures, couplings, host surfaces, servos and growth are the next
+  // steps of the issue "Checkpoint and restart".
   std::string checkpoint_unsupported() const;
 
  private:
