@@ -472,5 +472,38 @@ TEST_F(Checkpoint, SigtermStopsWithACheckpointThatResumesToTheUninterruptedRun) 
     EXPECT_EQ(slurp(fs::path(stopped) / f), slurp(dir / "whole" / f)) << f;
 }
 
+// SIGKILL at an instant the run is most likely writing a checkpoint (one
+// every step, so writing is most of its time): whatever it was doing, every
+// checkpoint left under its name reads back and resumes; only a temporary
+// file may be cut short.
+TEST_F(Checkpoint, AKillWhileWritingLeavesEveryCheckpointWhole) {
+  const std::string main = write("pour.k", pour_deck("0.4"));
+  const std::string bin = DEMFEM_BINARY;
+  int cut_short = 0;  // kills that landed inside a write (a .tmp left)
+  for (int k = 0; k < 3; ++k) {
+    const fs::path out = dir / ("killed" + std::to_string(k));
+    const std::string cmd = "timeout -s KILL " + std::to_string(1.0 + 0.3 * k) + " " + bin + " run " + main +
+                            " -q --checkpoint-every 1 --keep 2 -o " + out.string() + " > /dev/null 2>&1";
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 137) << "not killed: " << rc;
+    int whole = 0;
+    ASSERT_TRUE(fs::is_directory(out / "checkpoints")) << "killed before its first checkpoint";
+    for (const auto& e : fs::directory_iterator(out / "checkpoints")) {
+      if (e.path().extension() != ".h5") {  // the .tmp being written
+        ++cut_short;
+        continue;
+      }
+      world::World w(parse_deck_sources(read_checkpoint_deck(e.path().string())));
+      EXPECT_NO_THROW(read_checkpoint(e.path().string(), w)) << e.path();
+      run(w, 10);
+      ++whole;
+    }
+    EXPECT_GE(whole, 1) << out;
+  }
+  // Writing (with its fsync) takes most of each step here: the kills land
+  // in it (measured: every one of five).
+  EXPECT_GE(cut_short, 1);
+}
+
 }  // namespace
 }  // namespace demfem::io
