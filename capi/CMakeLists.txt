@@ -16,6 +16,7 @@ add_library(demfem_capi SHARED
   src/fe_calls.cpp
   src/surface_calls.cpp
   src/measure_calls.cpp
+  src/checkpoint_calls.cpp
   src/run.cpp
   src/data.cpp
 )

@@ -2,7 +2,7 @@
 # demfem/demfem.h, as a C host code does (no GoogleTest, no C++), one per
 # area, each a ctest test capi.<name> that fails when its main returns
 # nonzero (tests/capi/check.h).
-foreach(name errors invalid_args invalid_args_null invalid_args_running build_run host_surface determinism deck sources_bonds fe_calls contact_pair measure
+foreach(name errors invalid_args invalid_args_null invalid_args_running build_run host_surface determinism deck sources_bonds fe_calls contact_pair measure checkpoint
     bad_input)
   add_executable(demfem_capi_${name}_test ${name}_test.c)
   target_link_libraries(demfem_capi_${name}_test PRIVATE demfem_capi m)

@@ -661,6 +661,23 @@ DEMFEM_API demfem_status demfem_output_write(demfem_world* world);
 /* Writes the XDMF index and closes the files (destroy does it too). */
 DEMFEM_API demfem_status demfem_output_close(demfem_world* world);
 
+/* ---------------------------------------------------------------------------
+ * Checkpoints (docs/restart.md): for a host that checkpoints itself
+ * ------------------------------------------------------------------------- */
+
+/* Running phase, between steps: writes the world's run state to `path`
+ * (HDF5; a temporary file beside it, flushed and renamed, so an earlier file
+ * at `path` stays whole until the new one is). DEMFEM_STATUS_INVALID_INPUT
+ * when the world holds state a checkpoint cannot hold yet (FE structures,
+ * couplings, host surfaces, servos: the message names it). */
+DEMFEM_API demfem_status demfem_world_save(demfem_world* world, const char* path);
+/* Running phase: reads a checkpoint's run state into a world built the same
+ * way (the same calls or the same deck, then demfem_world_initialize): the
+ * run goes on as it would have, bit for bit. A file that is damaged, of
+ * another format version or of another model is refused (IO_ERROR or
+ * INVALID_INPUT, the message naming it) and changes nothing. */
+DEMFEM_API demfem_status demfem_world_load(demfem_world* world, const char* path);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif
