@@ -271,6 +271,19 @@ TEST_F(Checkpoint, BondsBreakingAcrossTheCheckpointResumeExactly) {
   expect_restart_exact(dir, deck, 1500);
 }
 
+TEST_F(Checkpoint, CapillaryBridgesResumeExactly) {
+  // Wet spheres (CAP = 1: water's surface tension, bridges of 5 % of a tenth
+  // of the two volumes): bridges form and break around the landing.
+  std::string deck = pour_deck();
+  const std::string dry = "*CONTROL_DISCRETE_ELEMENT\n0.3,0.3,0.4,0.05\n";
+  deck.replace(deck.find(dry), dry.size(),
+               "*CONTROL_DISCRETE_ELEMENT\n0.3,0.3,0.4,0.05,,,1\n0.072,0.05,0.0\n");
+  world::World probe(parse_deck(deck, "wet.k"));
+  run(probe, 3000);
+  ASSERT_GT(probe.dem().bridges(), 0);  // bridges between separated spheres at the checkpoint's step
+  expect_restart_exact(dir, deck, 3000);
+}
+
 TEST_F(Checkpoint, TheDeckTravelsWithTheCheckpointIncludesAndAll) {
   // The walls in a file of their own, *INCLUDEd; the files removed after the
   // checkpoint: the model comes from the checkpoint.
