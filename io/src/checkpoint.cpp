@@ -260,6 +260,23 @@ bool sync_path(const std::string& p, bool folder) {
   return ok;
 }
 
+// A checkpoint opened for reading, its format checked: a refused file is
+// named with why (missing, not HDF5 or damaged, not a checkpoint).
+hid_t open_checkpoint(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(Status::IoError, path, "no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    fail(Status::IoError, path, "not an HDF5 file, or a truncated or damaged one");
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) fail(Status::IoError, path, "cannot be opened (a truncated or damaged file)");
+  if (read_string_attribute(file.id, "format") != kFormat)
+    fail(Status::InvalidInput, path, "not a demfem checkpoint");
+  const hid_t id = file.id;
+  file.id = H5I_INVALID_HID;  // handed to the caller's Handle
+  return id;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, world::World& w) {
@@ -304,15 +321,7 @@ void write_checkpoint(const std::string& path, world::World& w) {
 }
 
 void read_checkpoint(const std::string& path, world::World& w) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(Status::IoError, path, "no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    fail(Status::IoError, path, "not an HDF5 file, or a truncated or damaged one");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) fail(Status::IoError, path, "cannot be opened (a truncated or damaged file)");
-  if (read_string_attribute(file.id, "format") != kFormat)
-    fail(Status::InvalidInput, path, "not a demfem checkpoint");
+  const Handle file(open_checkpoint(path), H5Fclose);
   const std::string theirs = read_string_attribute(file.id, "demfem_version");
   const int64_t version = read_int_attribute(file.id, "format_version");
   const std::string who = "written by demfem " + (theirs.empty() ? std::string("(unknown)") : theirs) +
@@ -333,15 +342,7 @@ void read_checkpoint(const std::string& path, world::World& w) {
 }
 
 std::vector<world::DeckSource> read_checkpoint_deck(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(Status::IoError, path, "no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    fail(Status::IoError, path, "not an HDF5 file, or a truncated or damaged one");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) fail(Status::IoError, path, "cannot be opened (a truncated or damaged file)");
-  if (read_string_attribute(file.id, "format") != kFormat)
-    fail(Status::InvalidInput, path, "not a demfem checkpoint");
+  const Handle file(open_checkpoint(path), H5Fclose);
   const std::string paths = read_string_attribute(file.id, "deck_files");
   std::vector<world::DeckSource> sources;
   size_t at = 0;

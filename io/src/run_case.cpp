@@ -182,18 +182,17 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
                     " yet (docs/keywords.md, *DATABASE_BINARY_RUNRSF): run without them";
       return finish(opt.out_dir, sum);
     }
-    std::error_code ec;
-    std::filesystem::create_directories(opt.out_dir + "/checkpoints", ec);
   }
   auto checkpoint = [&] {
     const auto t0 = Clock::now();
+    std::error_code ec;  // a folder that cannot be made fails the write, which names it
+    std::filesystem::create_directories(opt.out_dir + "/checkpoints", ec);
     char name[32];
     std::snprintf(name, sizeof name, "checkpoints/%010lld.h5", static_cast<long long>(world->steps()));
     write_checkpoint(opt.out_dir + "/" + name, *world);
     sum.checkpoint = name;
     checkpoints.push_back(opt.out_dir + "/" + name);
     while (static_cast<int64_t>(checkpoints.size()) > keep) {
-      std::error_code ec;
       std::filesystem::remove(checkpoints.front(), ec);
       checkpoints.pop_front();
     }
@@ -234,13 +233,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
         sum.status = "stopped";
         const std::string what = world->checkpoint_unsupported();
         if (what.empty()) {
-          if (!due) {
-            if (every == 0) {
-              std::error_code ec;
-              std::filesystem::create_directories(opt.out_dir + "/checkpoints", ec);
-            }
-            checkpoint();
-          }
+          if (!due) checkpoint();
           sum.message = "stopped on request at step " + std::to_string(world->steps()) +
                         ", t = " + std::to_string(world->time()) + "; checkpoint " + opt.out_dir + "/" +
                         sum.checkpoint + " (demfem restart " + opt.out_dir + "/" + sum.checkpoint +
