@@ -94,6 +94,22 @@ TEST(RadiusExpansion, TheGrowthsWorkKeepsTheEnergyBalance) {
   EXPECT_LT(b.dissipated(), b.external);
 }
 
+TEST(RadiusExpansion, ContactsTheGrowthClosesAreCountedFromTheFirstStep) {
+  // Fast growth (RATE dt about 1e-2) of grains that touch nothing: each
+  // step closes contacts from no force, whose springs a count with the
+  // forces before the growth alone would miss (energy from nowhere, which
+  // the guard stops at the first step: nothing was given yet). The
+  // trapezoid counts them: every step goes, and the balance holds.
+  WorldModel m = loose_cell(0.0, RadiusExpansion::Target::MeanStress, 2000.0);
+  m.expansion.rate = 200.0;
+  World w(std::move(m));
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(w.step(true), Status::Ok) << w.last_error();
+  const EnergyBalance b = w.energy_balance();
+  ASSERT_GT(b.elastic, 0.0);
+  EXPECT_GT(b.dissipated(), -1e-3 * b.external);
+  EXPECT_LT(b.dissipated(), b.external);
+}
+
 // The same grains grown to the same small mean stress, 200 Pa (overlaps of
 // about 1e-3 of the diameter: near jamming), without and with friction,
 // then held there for 12000 steps: the first reach is dynamic (at a

@@ -316,7 +316,11 @@ Status World::step_once(bool energy) {
   const Wall::time_point t4 = Wall::now();
   phase_.coupling += seconds(t3, t4);
   add_host_forces();
-  if (growing_) check_expansion();
+  if (growing_) {
+    surface_contacts(growth_contacts_);  // the growth's work, its second half
+    sim_->count_growth_work(growth_contacts_);
+    check_expansion();
+  }
   const Status se = energy ? check_energy() : Status::Ok;
   phase_.total += seconds(t0, Wall::now());
   return se;

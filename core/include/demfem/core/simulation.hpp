@@ -46,8 +46,9 @@ struct DeWork {
   double removed = 0.0;
   double host = 0.0;
   // What growing the radii did (grow_radii): the contacts' normal forces
-  // times the overlaps the growth added, and the kinetic energy the added
-  // mass carries at the velocities it was given.
+  // times the overlaps the growth added (by the trapezoidal rule: half with
+  // the forces before it, half with those of the step after it), and the
+  // kinetic energy the added mass carries at the velocities it was given.
   double growth = 0.0;
 };
 
@@ -102,11 +103,18 @@ class Simulation {
   // radius times `factor` (in (0.5, 2); below 1 shrinks), mass and inertia with it at the same
   // density, velocities kept. Between steps, with the contact forces of now
   // kept (contact_forces_current(); `surface` the contacts with FE
-  // surfaces): their work through the added overlaps goes to work().growth.
-  // The lists stay valid: the growth counts as displacement toward the
-  // Verlet skin. The time step is not changed: the stable step grows with
-  // the radius under both laws, so the step of the smaller spheres holds.
+  // surfaces): half their work through the added overlaps goes to
+  // work().growth; after the step, count_growth_work() adds the other half
+  // with the forces of the grown spheres (a contact the growth closes gets
+  // its spring's energy counted, as a first-order count would not: from an
+  // unloaded packing it saw energy from nowhere). The lists stay valid: the growth counts as displacement
+  // toward the Verlet skin. The time step is not changed: the stable step grows with the radius under both
+  // laws, so the step of the smaller spheres holds.
   Status grow_radii(double factor, const std::vector<PointContact>& surface);
+  // The second half of the last growth's work, with the contact forces of
+  // the step after it (kept) and `surface` those with FE surfaces; nothing
+  // when no growth is pending.
+  void count_growth_work(const std::vector<PointContact>& surface);
   // Integrate the spheres' rotation even when the DEM's own laws do not turn
   // them (a coupling with friction or rolling resistance does).
   void require_rotations() { rotations_ = true; }
@@ -186,6 +194,7 @@ class Simulation {
     a("work/removed", work_.removed);
     a("work/host", work_.host);
     a("work/growth", work_.growth);
+    a("growth_pending", growth_pending_);
     a("next_id", next_id_);
     for (auto [name, s] : {std::pair{"last_pairs/", &last_}, std::pair{"last_walls/", &last_wall_}}) {
       auto b = prefixed(a, name);
@@ -286,6 +295,12 @@ class Simulation {
   // Verlet-skin check without storing positions: the sum over steps of
   // dt * max|v| bounds how far any sphere moved since the last build.
   double moved_bound_ = 0.0;
+  // The last growth's relative radius change, as the grown radii see it
+  // (dr / (1 + dr)), until count_growth_work counts its second half; and
+  // the contacts' normal force through the overlap a relative growth `dr`
+  // of the current radii adds (grow_radii).
+  double growth_pending_ = 0.0;
+  double growth_contact_work(double dr, const std::vector<PointContact>& surface) const;
   double half_skin_ = 0.0;
   bool started_ = false;    // v holds half-step values
   Vec3 gravity_;            // body acceleration of the last force evaluation
