@@ -511,6 +511,4 @@ Vec3 Simulation::angular_momentum() const {
   return s;
 }
 
-std::string Simulation::checkpoint_unsupported() const { return ""; }
-
 }  // namespace demfem

@@ -358,3 +358,11 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
 }
 
 }  // namespace demfem::coupling
+
+namespace demfem::coupling {
+
+void DeSurfaceCoupling::restored() {
+  if (!boxes_.empty()) broad_->set_segments(boxes_);
+}
+
+}  // namespace demfem::coupling

@@ -280,8 +280,6 @@ hid_t open_checkpoint(const std::string& path) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, world::World& w) {
-  if (const std::string what = w.checkpoint_unsupported(); !what.empty())
-    fail(Status::InvalidInput, path, "a checkpoint cannot hold the state of " + what + " yet");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through return codes
   LayoutPass layout;
   w.archive(layout);

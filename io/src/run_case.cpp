@@ -167,22 +167,11 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     return finish(opt.out_dir, sum);
   }
 
-  // Checkpoints (*DATABASE_BINARY_RUNRSF or --checkpoint-every): refused at
-  // once for state they cannot hold yet, not after hours of a run.
+  // Checkpoints (*DATABASE_BINARY_RUNRSF or --checkpoint-every).
   const world::OutputSchedule& sched = world->output_schedule();
   const int64_t every = opt.checkpoint_every > 0 ? opt.checkpoint_every : sched.checkpoint_every;
   const int64_t keep = opt.checkpoint_keep > 0 ? opt.checkpoint_keep : sched.checkpoint_keep;
   std::deque<std::string> checkpoints;  // written and kept, oldest first
-  if (every > 0) {
-    if (const std::string what = world->checkpoint_unsupported(); !what.empty()) {
-      sum.status = "error";
-      sum.code = Status::InvalidInput;
-      sum.message = "checkpoints every " + std::to_string(every) +
-                    " steps were asked for, but a checkpoint cannot hold the state of " + what +
-                    " yet (docs/keywords.md, *DATABASE_BINARY_RUNRSF): run without them";
-      return finish(opt.out_dir, sum);
-    }
-  }
   auto checkpoint = [&] {
     const auto t0 = Clock::now();
     std::error_code ec;  // a folder that cannot be made fails the write, which names it
@@ -231,17 +220,10 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
       if (due) checkpoint();
       if (opt.stop && *opt.stop) {
         sum.status = "stopped";
-        const std::string what = world->checkpoint_unsupported();
-        if (what.empty()) {
-          if (!due) checkpoint();
-          sum.message = "stopped on request at step " + std::to_string(world->steps()) +
-                        ", t = " + std::to_string(world->time()) + "; checkpoint " + opt.out_dir + "/" +
-                        sum.checkpoint + " (demfem restart " + opt.out_dir + "/" + sum.checkpoint +
-                        " goes on)";
-        } else {
-          sum.message = "stopped on request at step " + std::to_string(world->steps()) +
-                        "; no checkpoint: a checkpoint cannot hold the state of " + what + " yet";
-        }
+        if (!due) checkpoint();
+        sum.message = "stopped on request at step " + std::to_string(world->steps()) +
+                      ", t = " + std::to_string(world->time()) + "; checkpoint " + opt.out_dir + "/" +
+                      sum.checkpoint + " (demfem restart " + opt.out_dir + "/" + sum.checkpoint + " goes on)";
         break;
       }
       if (opt.progress_interval > 0.0 && seconds_since(t_report) >= opt.progress_interval) {

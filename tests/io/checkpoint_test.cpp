@@ -4,7 +4,8 @@
 // checkpoint read into it and N more steps end in the same bits; a
 // truncated file, a flipped byte in a dataset, another format version and
 // another model's checkpoint are refused naming the file, and change
-// nothing; state a checkpoint cannot hold yet is refused by name.
+// nothing. The FE structures', couplings' and host surfaces' state:
+// checkpoint_fe_test.cpp.
 #include "demfem/io/checkpoint.hpp"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint_support.hpp"
 #include "demfem/io/deck.hpp"
 #include "demfem/io/run_case.hpp"
 #include "demfem/world/world.hpp"
@@ -51,46 +53,6 @@ std::string pour_deck(const std::string& endtim = "1.0", int spheres = 80) {
 
 world::World pour(const fs::path& dir) {
   return world::World(parse_deck(pour_deck(), (dir / "pour.k").string()));
-}
-
-void run(world::World& w, int steps) {
-  for (int k = 0; k < steps; ++k) ASSERT_EQ(w.step(w.energy_due_next()), Status::Ok) << w.last_error();
-}
-
-// Every field of the state list, as bytes, by name.
-struct Bytes {
-  std::vector<std::pair<std::string, std::vector<unsigned char>>> fields;
-  template <class T>
-  void operator()(const char* name, T& v) {
-    std::vector<unsigned char> b;
-    if constexpr (requires { v.data(); }) {
-      b.resize(v.size() * sizeof(*v.data()));
-      if (!b.empty()) std::memcpy(b.data(), static_cast<const void*>(v.data()), b.size());
-    } else {
-      b.resize(sizeof(T));
-      std::memcpy(b.data(), static_cast<const void*>(&v), sizeof(T));
-    }
-    fields.emplace_back(name, std::move(b));
-  }
-};
-Bytes bytes_of(world::World& w) {
-  Bytes b;
-  w.archive(b);
-  return b;
-}
-
-// Every field the same; with `physics_only`, the output clocks and the
-// forces recorded for the measurements left out (a world stepped without
-// writing its outputs keeps them due).
-void expect_same_state(world::World& a, world::World& b, bool physics_only = false) {
-  const Bytes x = bytes_of(a), y = bytes_of(b);
-  ASSERT_EQ(x.fields.size(), y.fields.size());
-  for (size_t k = 0; k < x.fields.size(); ++k) {
-    const std::string& name = x.fields[k].first;
-    EXPECT_EQ(name, y.fields[k].first);
-    if (physics_only && (name.rfind("clocks/", 0) == 0 || name.rfind("dem/record", 0) == 0)) continue;
-    EXPECT_TRUE(x.fields[k].second == y.fields[k].second) << name << " differs";
-  }
 }
 
 constexpr int kHalf = 3000;
@@ -202,34 +164,6 @@ TEST_F(Checkpoint, DamagedOrForeignFilesAreRefusedAndChangeNothing) {
   const std::string text = write_copy("text.h5", {'h', 'e', 'l', 'l', 'o'});
   EXPECT_TRUE(contains(refusal(text, fresh), "not an HDF5 file")) << refusal(text, fresh);
   unchanged();
-}
-
-TEST_F(Checkpoint, StateItCannotHoldYetIsRefusedByName) {
-  const std::string balloon = std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k";
-  world::World w(read_deck(balloon));
-  try {
-    write_checkpoint((dir / "fe.h5").string(), w);
-    ADD_FAILURE() << "a run with FE structures was written";
-  } catch (const Error& e) {
-    EXPECT_TRUE(contains(e.what(), "FE structures")) << e.what();
-  }
-  EXPECT_FALSE(fs::exists(dir / "fe.h5"));
-}
-
-// 2N steps, and N + checkpoint + a World from the checkpoint's deck + N.
-void expect_restart_exact(const fs::path& dir, const std::string& deck, int half) {
-  const std::string main = (dir / "deck.k").string();
-  std::ofstream(main) << deck;
-  world::World whole(read_deck(main));
-  run(whole, 2 * half);
-  world::World first(read_deck(main));
-  run(first, half);
-  const std::string file = (dir / "half.h5").string();
-  write_checkpoint(file, first);
-  world::World resumed(parse_deck_sources(read_checkpoint_deck(file)));
-  read_checkpoint(file, resumed);
-  run(resumed, half);
-  expect_same_state(whole, resumed);
 }
 
 TEST_F(Checkpoint, ASourceAndASinkResumeExactly) {
@@ -380,18 +314,6 @@ TEST_F(Checkpoint, RunWritesNumberedCheckpointsAndKeepsTheLastOnes) {
   world::World read = pour(dir);
   read_checkpoint((cp / "0000002000.h5").string(), read);
   expect_same_state(at, read, true);
-}
-
-TEST_F(Checkpoint, RunWithStateItCannotHoldIsRefusedBeforeItsFirstStep) {
-  const std::string deck = slurp(std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k");
-  RunOptions opt;
-  opt.out_dir = (dir / "b.out").string();
-  opt.checkpoint_every = 10;
-  const Summary s =
-      run_case(parse_deck(deck, std::string(DEMFEM_SOURCE_DIR) + "/examples/fe_parts/balloon.k"), opt);
-  EXPECT_EQ(s.status, "error");
-  EXPECT_EQ(s.steps, 0);
-  EXPECT_TRUE(contains(s.message, "cannot hold the state of FE structures")) << s.message;
 }
 
 // --- demfem restart: the run goes on, its result files with it ---

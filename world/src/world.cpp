@@ -376,14 +376,4 @@ int64_t World::surface_contacts() const {
   return n;
 }
 
-std::string World::checkpoint_unsupported() const {
-  if (fem_) return "FE structures";
-  if (!couplings_.empty()) return "DE-to-surface couplings";
-  if (!hosts_.empty()) return "host surfaces";
-  if (!servos_.empty()) return "servos (*DEMFEM_SERVO)";
-  if (growing_ || expansion_.region_id > 0) return "radius expansion (*DEMFEM_RADIUS_EXPANSION)";
-  if (!volumes_.empty()) return "volume measurements";
-  return sim_->checkpoint_unsupported();
-}
-
 }  // namespace demfem::world

@@ -240,8 +240,6 @@ class Simulation {
   }
   // After a checkpoint was read into the state: what follows from it.
   void restored() { bonds_.restored(); }
-  // What of this run a checkpoint cannot hold yet ("" when it holds all).
-  std::string checkpoint_unsupported() const;
   // From the synchronous velocities.
   Energies energies() const;
   Vec3 linear_momentum() const;

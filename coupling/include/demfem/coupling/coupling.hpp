@@ -105,6 +105,63 @@ class DeSurfaceCoupling {
   // The margin the spheres' boxes are inflated by (a Verlet skin).
   double margin() const { return margin_; }
 
+  // The run state (base/state_archive.hpp): the coupled spheres as last
+  // listed, the candidates with their clearances and the displacement
+  // bounds since the last search (so the restarted run searches on the same
+  // steps), the last search's segment boxes, the contact histories, the
+  // last call's reactions (the first half step of their work is counted
+  // after the next FE step), forces and contacts (for servos and
+  // measurements), and the energy accumulators.
+  template <class A>
+  void archive(A& a) {
+    a("coupled", coupled_);
+    a("seen_layout", seen_layout_);
+    a("candidates/start", cand_.start);
+    a("candidates/segment", cand_.segment);
+    a("candidates/clearance", cand_clear_);
+    a("active", active_);
+    a("sphere_moved", sphere_moved_);
+    a("segment_moved", seg_moved_);
+    a("moved_everywhere", moved_everywhere_);
+    a("moved_spheres", moved_spheres_);
+    a("moved_nodes", moved_nodes_);
+    archive_member(a, "boxes/lo", boxes_, &Box::lo);
+    archive_member(a, "boxes/hi", boxes_, &Box::hi);
+    a("centre", centre_);
+    a("radius", radius_);
+    a("margin", margin_);
+    a("steps_since_search", steps_since_search_);
+    a("searches", searches_);
+    archive_member(a, "history/k", history_, &History::k);
+    archive_member(a, "history/id", history_, &History::id);
+    archive_member(a, "history/normal", history_, &History::normal);
+    archive_member(a, "history/shear", history_, &History::shear);
+    archive_member(a, "history/roll", history_, &History::roll);
+    archive_member(a, "history/vn", history_, &History::vn);
+    a("contacts", contacts_);
+    archive_member(a, "reactions/node", reactions_, &Reaction::node);
+    archive_member(a, "reactions/force", reactions_, &Reaction::force);
+    archive_member(a, "reactions/moment", reactions_, &Reaction::moment);
+    a("reactions_fem_step", reactions_fem_step_);
+    archive_member(a, "point_contacts/sphere", point_contacts_, &PointContact::sphere);
+    archive_member(a, "point_contacts/force", point_contacts_, &PointContact::force);
+    archive_member(a, "point_contacts/arm", point_contacts_, &PointContact::arm);
+    archive_member(a, "surface_forces", part_force_, &SurfaceForce::force);
+    a("elastic_energy", elastic_energy_);
+    a("work_on_surface", work_on_surface_);
+    a("belt_work", belt_work_);
+    a("belt_power", belt_power_);
+    a("deepest/sphere", deepest_.id_i);
+    a("deepest/part", deepest_.id_j);
+    a("deepest/depth", deepest_.depth);
+    a("deepest/ratio", deepest_.ratio);
+    a("deep_contacts", deep_contacts_);
+  }
+  // After a checkpoint was read: the broad phase gets the last search's
+  // boxes back (spheres injected before the next search are looked up
+  // against them, as in the run that wrote it).
+  void restored();
+
  private:
   struct History {
     uint32_t k;  // the sphere's position in coupled_ (rekeyed when the DEM reorders)

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "demfem/base/state_archive.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/element_block.hpp"
 #include "demfem/fem/material.hpp"
@@ -57,6 +58,15 @@ class MembraneBlock {
 
   const ElementBlock& elements() const { return e_; }
   size_t size() const { return e_.size(); }
+
+  // The block's run state (base/state_archive.hpp): the viscoelastic
+  // history and the stresses last output; the geometry is the model's.
+  template <class A>
+  void archive(A& a) {
+    archive_member(a, "visco_q", hist_, &ViscoelasticPoint::q);
+    archive_member(a, "visco_e", hist_, &ViscoelasticPoint::e);
+    a("s_last", s_last_);
+  }
 
  private:
   ElementBlock e_;

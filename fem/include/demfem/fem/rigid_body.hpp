@@ -6,6 +6,7 @@
 // and its kinetic energy without drift (gyroscopic terms included).
 #include <array>
 #include <cstddef>
+#include <string>
 
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/element_block.hpp"
@@ -71,6 +72,20 @@ class RigidBody {
   const Vec3& angular_momentum() const { return l_; }  // global axes, about the centre
   double kinetic_energy() const;                       // translation + rotation
   const Mat3& rotation() const { return q_; }          // reference orientation -> now (rows)
+
+  // The body's run state (base/state_archive.hpp); its mass and principal
+  // moments are the model's.
+  template <class A>
+  void archive(A& a) {
+    a("x", x_);
+    a("v", v_);
+    a("angular_momentum", l_);
+    a("w", w_);
+    for (int k = 0; k < 3; ++k) {
+      a(("axes_now/" + std::to_string(k)).c_str(), r_[static_cast<size_t>(k)]);
+      a(("rotation/" + std::to_string(k)).c_str(), q_[static_cast<size_t>(k)]);
+    }
+  }
 
  private:
   // The angular velocity for the body axes `r` (rows) with the components

@@ -125,6 +125,14 @@ class ShellBlock {
   const ElementBlock& elements() const { return e_; }
   size_t size() const { return e_.size(); }
 
+  // The block's run state (base/state_archive.hpp): every element's
+  // stresses through the thickness, hourglass resultants, strains and last
+  // normal (state_ below).
+  template <class A>
+  void archive(A& a) {
+    a("state", state_);
+  }
+
  private:
   ElementBlock e_;
   Material mat_;

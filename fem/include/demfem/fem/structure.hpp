@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "demfem/base/state_archive.hpp"
 #include "demfem/base/status.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/membrane.hpp"
@@ -135,6 +136,53 @@ class Structure {
 
   bool locked() const { return locked_; }
   const std::string& last_error() const { return error_; }
+
+  // The run state (base/state_archive.hpp): the nodes' positions and
+  // velocities (at the half step once started), the forces of now the next
+  // kick uses (the couplings' included), the subcycle's interval and held
+  // forces, the servo velocities, the energy accumulators, and each
+  // element block's and rigid body's own state. The masses, constraints and
+  // reference geometry are the model's.
+  template <class A>
+  void archive(A& a) {
+    a("time", time_);
+    a("dt", dt_);
+    a("steps", steps_);
+    a("started", started_);
+    a("x", x_);
+    a("v", v_);
+    a("w", w_);
+    a("fint", fint_);
+    a("mint", mint_);
+    a("fext", fext_);
+    a("mext", mext_);
+    a("gravity", gravity_);
+    a("servo_velocity", servo_velocity_);
+    a("folded_points", folded_points_);
+    a("most_folded_points", most_folded_points_);
+    a("subcycle/substeps", substeps_);
+    a("subcycle/next_update", next_update_);
+    a("subcycle/last_update", last_update_);
+    a("subcycle/fint_held", fint_held_);
+    a("subcycle/fext_held", fext_held_);
+    a("work/internal", work_.internal);
+    a("work/hourglass", work_.hourglass);
+    a("work/external", work_.external);
+    a("work/damping", work_.damping);
+    a("initial_kinetic", initial_kinetic_);
+    for (size_t k = 0; k < membranes_.size(); ++k) {
+      auto b = prefixed(a, "membranes/" + std::to_string(k) + "/");
+      membranes_[k].archive(b);
+    }
+    for (size_t k = 0; k < shells_.size(); ++k) {
+      auto b = prefixed(a, "shells/" + std::to_string(k) + "/");
+      shells_[k].archive(b);
+    }
+    for (size_t k = 0; k < bodies_.size(); ++k) {
+      auto b = prefixed(a, "rigid_bodies/" + std::to_string(k) + "/");
+      bodies_[k].archive(b);
+    }
+  }
 
   // Recomputes the forces at the current state (loads, then elements); a
   // coupling or a host that changed positions may call it. Subcycled

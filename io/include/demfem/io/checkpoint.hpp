@@ -21,8 +21,7 @@ inline constexpr int kCheckpointFormatVersion = 1;
 // Writes w's run state to `path` atomically: a temporary file beside it,
 // flushed to disk (fsync), renamed over `path`, so a run killed at any
 // instant leaves any earlier file at `path` whole. Throws demfem::Error
-// naming the file: InvalidInput when w holds state a checkpoint cannot hold
-// yet (World::checkpoint_unsupported), IoError when writing fails.
+// naming the file (IoError) when writing fails.
 void write_checkpoint(const std::string& path, world::World& w);
 
 // Reads a checkpoint into w, which must be built from the same model.

@@ -202,27 +202,43 @@ class World {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   // The run state a checkpoint holds (base/state_archive.hpp): the DEM's
-  // (under dem/), the output clocks and the energy balance's accumulators.
-  // A checkpoint read into a World built from the same model continues the
-  // run as it would have gone on.
+  // (under dem/), the FE structure's (fem/), each coupling's
+  // (couplings/K/), the host surfaces' intervals and force sums, the radius
+  // expansion's progress, the output clocks and the energy balance's
+  // accumulators. A checkpoint read into a World built from the same model
+  // continues the run as it would have gone on.
   template <class A>
   void archive(A& a) {
     a("clocks/glstat", glstat_clock_.next);
     a("clocks/states", states_clock_.next);
     for (size_t k = 0; k < region_clocks_.size(); ++k)
       a(("clocks/region_" + std::to_string(k)).c_str(), region_clocks_[k].next);
+    for (size_t k = 0; k < volume_clocks_.size(); ++k)
+      a(("clocks/volume_" + std::to_string(k)).c_str(), volume_clocks_[k].next);
     a("energy/initial", initial_energy_);
     a("energy/host_surface_work", host_surface_work_);
     a("energy/peak_given", peak_given_);
+    a("expansion/growing", growing_);
+    a("expansion/reached", expansion_reached_);
+    a("expansion/value", expansion_value_);
+    a("expansion/error", growth_error_);
+    for (size_t k = 0; k < hosts_.size(); ++k) archive_host(a, k);
     auto dem = prefixed(a, "dem/");
     sim_->archive(dem);
+    if (fem_) {
+      auto fe = prefixed(a, "fem/");
+      fem_->archive(fe);
+    }
+    for (size_t k = 0; k < couplings_.size(); ++k) {
+      auto c = prefixed(a, "couplings/" + std::to_string(k) + "/");
+      couplings_[k].archive(c);
+    }
   }
   // After a checkpoint was read into the state (io::read_checkpoint).
-  void restored() { sim_->restored(); }
-  // What of this run a checkpoint cannot hold yet ("" when it holds all):
-  // FE structures, couplings, host surfaces, servos and growth are the next
-  // steps of the issue "Checkpoint and restart".
-  std::string checkpoint_unsupported() const;
+  void restored() {
+    sim_->restored();
+    for (coupling::DeSurfaceCoupling& c : couplings_) c.restored();
+  }
 
  private:
   struct Host {
@@ -238,6 +254,24 @@ class World {
     // spheres put on them before.
     std::vector<Vec3> placed, moved, f_last;
   };
+  template <class A>
+  void archive_host(A& a, size_t k) {
+    Host& h = hosts_[k];
+    auto b = prefixed(a, "hosts/" + std::to_string(k) + "/");
+    b("x0", h.x0);
+    b("v0", h.v0);
+    b("x1", h.x1);
+    b("v1", h.v1);
+    b("t0", h.t0);
+    b("t1", h.t1);
+    b("secant", h.secant);
+    b("f_sum", h.f_sum);
+    b("m_sum", h.m_sum);
+    b("f_count", h.f_count);
+    b("placed", h.placed);
+    b("moved", h.moved);
+    b("f_last", h.f_last);
+  }
   // An output stream's next time (0 at the start).
   struct Clock {
     double interval = 0.0;
