@@ -51,6 +51,13 @@ std::string pour_deck(const std::string& endtim = "1.0", int spheres = 80) {
          std::to_string(spheres) + ",0.8e-3,1.0e-3,7,1\n*END\n";
 }
 
+// The deck ending at `endtim` (ENDTIM on the card after *CONTROL_TERMINATION).
+std::string ending_at(std::string deck, const std::string& endtim) {
+  const std::string key = "*CONTROL_TERMINATION\n";
+  const size_t a = deck.find(key) + key.size();
+  return deck.replace(a, deck.find('\n', a) - a, endtim);
+}
+
 world::World pour(const fs::path& dir) {
   return world::World(parse_deck(pour_deck(), (dir / "pour.k").string()));
 }
@@ -186,6 +193,7 @@ TEST_F(Checkpoint, ASourceAndASinkResumeExactly) {
   ASSERT_GT(probe.dem().injected(), injected);
   ASSERT_GT(probe.dem().removed(), removed);
   expect_restart_exact(dir, deck, 3000);
+  expect_result_files_resume(dir, ending_at(deck, "0.02"), 3000);
 }
 
 TEST_F(Checkpoint, BondsBreakingAcrossTheCheckpointResumeExactly) {
@@ -203,6 +211,7 @@ TEST_F(Checkpoint, BondsBreakingAcrossTheCheckpointResumeExactly) {
   ASSERT_GT(broken_half, 0);
   ASSERT_GT(probe.dem().bonds().stats().broken, broken_half);  // breaks after the checkpoint's step too
   expect_restart_exact(dir, deck, 1500);
+  expect_result_files_resume(dir, ending_at(deck, "0.01"), 1500);
 }
 
 TEST_F(Checkpoint, CapillaryBridgesResumeExactly) {
@@ -216,6 +225,7 @@ TEST_F(Checkpoint, CapillaryBridgesResumeExactly) {
   run(probe, 3000);
   ASSERT_GT(probe.dem().bridges(), 0);  // bridges between separated spheres at the checkpoint's step
   expect_restart_exact(dir, deck, 3000);
+  expect_result_files_resume(dir, ending_at(deck, "0.02"), 3000);
 }
 
 TEST_F(Checkpoint, TheDeckTravelsWithTheCheckpointIncludesAndAll) {
