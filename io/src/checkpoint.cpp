@@ -42,7 +42,7 @@ struct ElementType {
   const char* code;
 };
 template <class>
-inline constexpr bool kNotAField = false;
+struct NotAField : std::false_type {};
 
 template <class T>
 ElementType element_type() {
@@ -65,7 +65,7 @@ ElementType element_type() {
   } else if constexpr (std::is_same_v<T, uint8_t>) {
     return {H5T_NATIVE_UINT8, 1, "u8"};
   } else {
-    static_assert(kNotAField<T>, "a checkpoint field is a number, a bool, a Vec3 or a vector of them");
+    static_assert(NotAField<T>::value, "a checkpoint field is a number, a bool, a Vec3 or a vector of them");
   }
 }
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is written as three doubles");
