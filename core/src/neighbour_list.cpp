@@ -13,12 +13,19 @@ namespace {
 constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 constexpr int kMaxClasses = 8;
 
-// One grid of the cell list: spheres of one size class binned by cell.
+// One grid of the cell list: spheres of one size class binned by cell, the
+// cell the class's interaction range. Dense (every cell of the spheres'
+// bounding box stored) when the box holds at most a few cells per sphere;
+// else sparse: only the occupied cells, found by their key through a hash
+// table, so that the memory and the time of a build grow with the spheres
+// and not with the space they spread over (spheres that left a hopper and
+// fall on forever). Both give the same cells, scanned in the same order.
 struct Grid {
   Vec3 origin;
   Vec3 cell;  // cell edge per axis
   int dims[3] = {1, 1, 1};
-  std::vector<uint32_t> cell_start;  // [cells + 1]
+  bool sparse = false;
+  std::vector<uint32_t> cell_start;  // [cells + 1] dense: every cell; sparse: the occupied ones
   std::vector<uint32_t> items;       // [members] sphere indices, by cell
   // copies of what the search reads, in cell order, so that scanning a
   // cell reads contiguous memory
@@ -27,6 +34,20 @@ struct Grid {
   };
   std::vector<Packed> packed;  // [members]
   std::vector<int64_t> ids;    // [members]
+  // Sparse: [occupied] cell coordinates, ascending (z, then y, then x: the
+  // dense order), and an open-addressing table [power of 2] of indices into
+  // them (kEmpty: a free slot). Coordinates are 64-bit: no two cells share
+  // one before 2^53 cells along an axis.
+  struct Key {
+    int64_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+    bool operator<(const Key& o) const { return z != o.z ? z < o.z : y != o.y ? y < o.y : x < o.x; }
+  };
+  std::vector<Key> keys;
+  std::vector<uint32_t> slots;
+
+  static constexpr uint32_t kEmpty = std::numeric_limits<uint32_t>::max();
+  static constexpr double kMaxSparse = 9007199254740992.0;  // 2^53
 
   int coord(double x, int k) const {
     // clamped as a double: the cast of a huge value to int is undefined
@@ -35,6 +56,36 @@ struct Grid {
   }
   size_t cells() const { return size_t(dims[0]) * dims[1] * dims[2]; }
   size_t index(int cx, int cy, int cz) const { return (size_t(cz) * dims[1] + cy) * dims[0] + cx; }
+  Key key(const Vec3& x) const {
+    Key k{0, 0, 0};
+    int64_t* c[3] = {&k.x, &k.y, &k.z};
+    for (int a = 0; a < 3; ++a)
+      *c[a] = static_cast<int64_t>(
+          std::clamp(std::floor((x[a] - origin[a]) / cell[a]), 0.0, static_cast<double>(dims_sparse[a] - 1)));
+    return k;
+  }
+  static size_t hash(const Key& k) {
+    const uint64_t h = (static_cast<uint64_t>(k.x) * 0x9E3779B97F4A7C15ull) ^
+                       (static_cast<uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full) ^
+                       (static_cast<uint64_t>(k.z) * 0x165667B19E3779F9ull);
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+  // The members of cell k: [first, last) (empty when not occupied).
+  void range(const Key& k, uint32_t& first, uint32_t& last) const {
+    const size_t mask = slots.size() - 1;
+    for (size_t h = hash(k) & mask;; h = (h + 1) & mask) {
+      const uint32_t c = slots[h];
+      if (c == kEmpty) break;
+      if (keys[c] == k) {
+        first = cell_start[c];
+        last = cell_start[c + 1];
+        return;
+      }
+    }
+    first = last = 0;
+  }
+  // The cells along each axis of a sparse grid (a periodic axis wraps there).
+  int64_t dims_sparse[3] = {1, 1, 1};
 };
 
 int size_class(double r, double rmin, int nclass) {
@@ -77,9 +128,9 @@ Classes classify(const Particles& p) {
   return c;
 }
 
-// The grid of one class: the cell the largest interaction range `h` in it,
-// coarsened for a sparse cloud in a large box until it is O(members) in size
-// (counted in doubles: the spans may be huge); a periodic axis keeps at
+// The grid of one class: the cell the largest interaction range `h` in it;
+// dense when that makes at most about two cells per sphere (counted in
+// doubles: the spans may be huge), else sparse; a periodic axis keeps at
 // least three cells.
 void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, double h, size_t members) {
   double dims[3];
@@ -91,6 +142,7 @@ void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, do
         throw Error(Status::TooSmallPeriodicBox,
                     "periodic length " + std::to_string(len) + " along " + "xyz"[k] +
                         " is less than 3 times the interaction range " + std::to_string(h));
+      dims[k] = std::min(dims[k], Grid::kMaxSparse);
       g.origin[k] = domain.lo[k];
       g.cell[k] = len / dims[k];
     } else {
@@ -100,33 +152,29 @@ void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, do
     }
   }
   const double max_cells = 2.0 * static_cast<double>(members) + 1000.0;
-  for (double total = dims[0] * dims[1] * dims[2]; total > max_cells; total = dims[0] * dims[1] * dims[2]) {
-    const double f = std::max(1.01, std::cbrt(total / max_cells) * 1.01);
-    bool coarsened = false;
-    for (int k = 0; k < 3; ++k) {
-      if (domain.periodic[k] && dims[k] > 3.0) {
-        dims[k] = std::max(3.0, std::floor(dims[k] / f));
-        g.cell[k] = domain.length(k) / dims[k];
-        coarsened = true;
-      } else if (!domain.periodic[k] && dims[k] > 1.0) {
-        g.cell[k] *= f;
-        dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / g.cell[k]);
-        coarsened = true;
-      }
-    }
-    if (!coarsened) break;
+  g.sparse = dims[0] * dims[1] * dims[2] > max_cells;
+  for (int k = 0; k < 3; ++k) {
+    g.dims_sparse[k] = static_cast<int64_t>(std::min(dims[k], Grid::kMaxSparse));
+    g.dims[k] = g.sparse ? 1 : static_cast<int>(dims[k]);
   }
-  for (int k = 0; k < 3; ++k) g.dims[k] = static_cast<int>(dims[k]);
-  g.cell_start.assign(g.cells() + 1, 0);
+  if (!g.sparse) g.cell_start.assign(g.cells() + 1, 0);
 }
 
-// Counting sort of each class into its grid, then the copies the search
-// reads in cell order.
+// Counting sort of each class into its dense grid, or a sort by cell key
+// into its sparse one (sphere order kept within a cell either way), then
+// the copies the search reads in cell order.
 void bin(Grid* grids, const Classes& c, const Particles& p) {
   const size_t n = p.size();
   std::vector<uint32_t> cell_of(n);
+  std::vector<std::pair<Grid::Key, uint32_t>> keyed[kMaxClasses];
+  for (int k = 0; k < c.count; ++k)
+    if (grids[k].sparse) keyed[k].reserve(c.members[k]);
   for (size_t i = 0; i < n; ++i) {
     Grid& g = grids[c.of[i]];
+    if (g.sparse) {
+      keyed[c.of[i]].push_back({g.key(p.x[i]), static_cast<uint32_t>(i)});
+      continue;
+    }
     const size_t ci = g.index(g.coord(p.x[i].x, 0), g.coord(p.x[i].y, 1), g.coord(p.x[i].z, 2));
     cell_of[i] = static_cast<uint32_t>(ci);
     ++g.cell_start[ci + 1];
@@ -134,16 +182,42 @@ void bin(Grid* grids, const Classes& c, const Particles& p) {
   for (int k = 0; k < c.count; ++k) {
     Grid& g = grids[k];
     if (c.members[k] == 0) continue;
-    for (size_t q = 0; q < g.cells(); ++q) g.cell_start[q + 1] += g.cell_start[q];
     g.items.resize(c.members[k]);
+    if (g.sparse) {
+      std::vector<std::pair<Grid::Key, uint32_t>>& kv = keyed[k];
+      std::sort(kv.begin(), kv.end(), [](const auto& a, const auto& b) {
+        return a.first < b.first || (a.first == b.first && a.second < b.second);
+      });  // by cell, then by sphere
+      g.keys.clear();
+      g.cell_start.clear();
+      for (size_t q = 0; q < kv.size(); ++q) {
+        g.items[q] = kv[q].second;
+        if (q == 0 || !(kv[q].first == kv[q - 1].first)) {
+          g.keys.push_back(kv[q].first);
+          g.cell_start.push_back(static_cast<uint32_t>(q));
+        }
+      }
+      g.cell_start.push_back(static_cast<uint32_t>(kv.size()));
+      size_t size = 16;
+      while (size < 2 * g.keys.size()) size *= 2;
+      g.slots.assign(size, Grid::kEmpty);
+      for (uint32_t q = 0; q < g.keys.size(); ++q) {
+        size_t h = Grid::hash(g.keys[q]) & (size - 1);
+        while (g.slots[h] != Grid::kEmpty) h = (h + 1) & (size - 1);
+        g.slots[h] = q;
+      }
+      continue;
+    }
+    for (size_t q = 0; q < g.cells(); ++q) g.cell_start[q + 1] += g.cell_start[q];
   }
   {
     std::vector<std::vector<uint32_t>> cursor(static_cast<size_t>(c.count));
     for (int k = 0; k < c.count; ++k)
-      if (c.members[k]) cursor[k].assign(grids[k].cell_start.begin(), grids[k].cell_start.end() - 1);
+      if (c.members[k] && !grids[k].sparse)
+        cursor[k].assign(grids[k].cell_start.begin(), grids[k].cell_start.end() - 1);
     for (size_t i = 0; i < n; ++i) {
       Grid& g = grids[c.of[i]];
-      g.items[cursor[c.of[i]][cell_of[i]]++] = static_cast<uint32_t>(i);
+      if (!g.sparse) g.items[cursor[c.of[i]][cell_of[i]]++] = static_cast<uint32_t>(i);
     }
   }
   for (int k = 0; k < c.count; ++k) {
@@ -162,7 +236,8 @@ void bin(Grid* grids, const Classes& c, const Particles& p) {
 // from the 27 cells around it in the grids of its own and larger classes.
 void search(const Particles& p, const Domain& domain, const Grid* grids, const Classes& c, double reach,
             const Vec3* shift, const std::vector<std::pair<int64_t, int64_t>>* excluded,
-            std::vector<uint32_t>& row_start, std::vector<uint32_t>& partner, std::vector<uint8_t>& image) {
+            std::vector<uint32_t>& row_start, std::vector<uint32_t>& partner, std::vector<uint8_t>& image,
+            int64_t& tested) {
   const size_t n = p.size();
   for (size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
@@ -171,32 +246,49 @@ void search(const Particles& p, const Domain& domain, const Grid* grids, const C
     for (int b = c.of[i]; b < c.count; ++b) {
       if (c.members[b] == 0) continue;
       const Grid& g = grids[b];
-      const int c0[3] = {g.coord(xi.x, 0), g.coord(xi.y, 1), g.coord(xi.z, 2)};
+      // The cell of i, and the cells along each axis (64-bit: a sparse
+      // grid's may number far beyond an int).
+      int64_t c0[3], dim[3];
+      if (g.sparse) {
+        const Grid::Key k0 = g.key(xi);
+        c0[0] = k0.x;
+        c0[1] = k0.y;
+        c0[2] = k0.z;
+        for (int a = 0; a < 3; ++a) dim[a] = g.dims_sparse[a];
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          c0[a] = g.coord(xi[a], a);
+          dim[a] = g.dims[a];
+        }
+      }
       for (int dz = -1; dz <= 1; ++dz) {
-        int cz = c0[2] + dz, iz = 1;
-        if (cz < 0 || cz >= g.dims[2]) {
+        int64_t cz = c0[2] + dz;
+        int iz = 1;
+        if (cz < 0 || cz >= dim[2]) {
           if (!domain.periodic[2]) continue;
           iz = cz < 0 ? 0 : 2;
-          cz = (cz + g.dims[2]) % g.dims[2];
+          cz = (cz + dim[2]) % dim[2];
         }
         for (int dy = -1; dy <= 1; ++dy) {
-          int cy = c0[1] + dy, iy = 1;
-          if (cy < 0 || cy >= g.dims[1]) {
+          int64_t cy = c0[1] + dy;
+          int iy = 1;
+          if (cy < 0 || cy >= dim[1]) {
             if (!domain.periodic[1]) continue;
             iy = cy < 0 ? 0 : 2;
-            cy = (cy + g.dims[1]) % g.dims[1];
+            cy = (cy + dim[1]) % dim[1];
           }
-          // The three cells along x are contiguous in the cell order:
-          // scan them as one range, split only where x wraps around.
-          const size_t row_base = g.index(0, cy, cz);
-          auto scan = [&](int x0, int x1, int ix) {
+          // The cells along x: in a dense grid contiguous in the cell
+          // order, scanned as one range (split only where x wraps around);
+          // in a sparse one each looked up, in the same order.
+          const size_t row_base = g.sparse ? 0 : g.index(0, static_cast<int>(cy), static_cast<int>(cz));
+          auto scan_range = [&](uint32_t first, uint32_t end, int ix) {
             const uint8_t img = static_cast<uint8_t>(ix + 3 * iy + 9 * iz);
             // the query point moved by -shift instead of every candidate by +shift
             const Vec3 q = xi - shift[img];
             const Grid::Packed* __restrict packed = g.packed.data();
             const int64_t* __restrict ids = g.ids.data();
-            const uint32_t end = g.cell_start[row_base + x1 + 1];
-            for (uint32_t k = g.cell_start[row_base + x0]; k < end; ++k) {
+            tested += end - first;
+            for (uint32_t k = first; k < end; ++k) {
               const Grid::Packed& cand = packed[k];
               if (!owns(ri, idi, cand.r, ids[k])) continue;  // false for i itself
               const double ex = cand.x - q.x, ey = cand.y - q.y, ez = cand.z - q.z;
@@ -211,8 +303,20 @@ void search(const Particles& p, const Domain& domain, const Grid* grids, const C
               }
             }
           };
-          const int nx = g.dims[0], cx = c0[0];
-          const int lo_x = std::max(cx - 1, 0), hi_x = std::min(cx + 1, nx - 1);
+          auto scan = [&](int64_t x0, int64_t x1, int ix) {
+            if (!g.sparse) {
+              scan_range(g.cell_start[row_base + static_cast<size_t>(x0)],
+                         g.cell_start[row_base + static_cast<size_t>(x1) + 1], ix);
+              return;
+            }
+            for (int64_t cx = x0; cx <= x1; ++cx) {
+              uint32_t first = 0, last = 0;
+              g.range({cx, cy, cz}, first, last);
+              if (first < last) scan_range(first, last, ix);
+            }
+          };
+          const int64_t nx = dim[0], cx = c0[0];
+          const int64_t lo_x = std::max<int64_t>(cx - 1, 0), hi_x = std::min(cx + 1, nx - 1);
           scan(lo_x, hi_x, 1);
           if (domain.periodic[0]) {
             if (cx - 1 < 0) scan(nx - 1, nx - 1, 0);
@@ -258,8 +362,9 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
         size_grid(grids[c], domain, classes.lo, classes.hi, 2.0 * classes.rmax_of[c] + skin + extra_range,
                   classes.members[c]);
     bin(grids, classes, p);
+    candidates_tested = 0;
     search(p, domain, grids, classes, skin + extra_range, shift, excluded, new_row_start, new_partner,
-           new_image);
+           new_image, candidates_tested);
   }
   // Drop the slack of push_back's growth (the first build has no old size to
   // reserve from) before the history arrays are allocated: the grids are

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <set>
@@ -387,6 +388,98 @@ TEST(NeighbourList, FarAwaySphereInOpenDomain) {
   ASSERT_NO_THROW(nl.build(p, Domain{}, {}));
   ASSERT_EQ(nl.pairs(), 1u);
   EXPECT_EQ(p.id[nl.partner[0]], 2);
+}
+
+// Clusters of spheres far apart (10^2 and 10^7 of their size away, and one
+// sphere at 1e10): the grid over their bounding box would have 10^20 cells;
+// the sparse grid finds every pair the reference finds, and its work (the
+// candidates tested) is that of the clusters alone, as if the far ones
+// were not there.
+TEST(NeighbourList, FarApartClustersMatchBruteForceAtTheCostOfTheClusters) {
+  const double edge = box_edge({2.0, 600});
+  Particles one = random_set(600, 1.0, 2.0, {0, 0, 0}, {edge, edge, edge}, 11);
+  Particles p = one;
+  const Vec3 offsets[2] = {{100.0 * edge, 0, 0}, {0, -1e7 * edge, 3e6 * edge}};
+  for (int c = 0; c < 2; ++c)
+    for (size_t k = 0; k < one.size(); ++k)
+      p.add(one.id[k] + 1000000 * (c + 1), 0, one.radius[k], 1.0, 0.0, one.x[k] + offsets[c]);
+  p.add(99, 0, 1.0, 1.0, 0.0, {1e10, 1e10, -1e10});
+  expect_matches_reference(p, Domain{}, 0.3, 0.0);
+  NeighbourList alone, spread;
+  alone.skin = spread.skin = 0.3;
+  alone.build(one, Domain{}, {});
+  spread.build(p, Domain{}, {});
+  EXPECT_EQ(spread.pairs(), 3 * alone.pairs());
+  // Each copy of the cluster tests what the cluster alone does (the same
+  // cells, relative to it), within the cells its bounding box cut
+  // differently.
+  EXPECT_LT(static_cast<double>(spread.candidates_tested),
+            3.3 * static_cast<double>(alone.candidates_tested));
+  EXPECT_GT(static_cast<double>(spread.candidates_tested),
+            2.7 * static_cast<double>(alone.candidates_tested));
+}
+
+// A run of the list through what a hopper does to it: fast spheres that
+// leave the rest, spheres removed (the sink) and spheres added (a source),
+// a rebuild after each; the list equals the reference every time, and the
+// touching pairs keep their history through the removals and insertions.
+TEST(NeighbourList, MatchesBruteForceThroughMotionRemovalAndInsertion) {
+  const double edge = box_edge({1.5, 500});
+  Particles p = random_set(500, 1.0, 1.5, {0, 0, 0}, {edge, edge, edge}, 5);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  NeighbourList nl;
+  nl.skin = 0.4;
+  nl.build(p, Domain{}, {});
+  int64_t next_id = 900000;
+  for (int round = 0; round < 12; ++round) {
+    // Every tenth sphere falls away ever faster (up to 10^4 edges); the
+    // rest jitter by a fraction of the skin.
+    for (size_t i = 0; i < p.size(); ++i) {
+      const double fall = p.id[i] % 10 == 0 ? std::pow(10.0, round % 5) * edge : 0.0;
+      p.x[i] += Vec3{0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng) - fall};
+    }
+    // Mark the touching pairs by id (and only those): they must come back
+    // touching.
+    std::set<IdPair> live;
+    std::fill(nl.touching.begin(), nl.touching.end(), 0);
+    for (size_t i = 0; i < p.size(); ++i)
+      for (uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+        if (norm(p.x[i] - p.x[nl.partner[k]]) < p.radius[i] + p.radius[nl.partner[k]]) {
+          nl.touching[k] = 1;
+          nl.shear[k] = {1.0 * static_cast<double>(p.id[i]), 1.0 * static_cast<double>(p.id[nl.partner[k]]),
+                         0.0};
+          live.emplace(p.id[i], p.id[nl.partner[k]]);
+        }
+    // Remove one in seven (the sink), then add 20 spheres (the source).
+    std::vector<uint8_t> keep(p.size(), 1);
+    std::vector<uint32_t> old_of_new;
+    for (size_t i = 0; i < p.size(); ++i) {
+      keep[i] = (i + static_cast<size_t>(round)) % 7 != 0;
+      if (keep[i]) old_of_new.push_back(static_cast<uint32_t>(i));
+    }
+    p.compact(keep);
+    for (int k = 0; k < 20; ++k) {
+      p.add(next_id++, 0, 1.2, 1.0, 0.0, {edge * (0.5 + 0.5 * u(rng)), edge * (0.5 + 0.5 * u(rng)), edge});
+      old_of_new.push_back(std::numeric_limits<uint32_t>::max());
+    }
+    nl.build(p, Domain{}, old_of_new);
+    expect_matches_reference(p, Domain{}, nl.skin, 0.0);
+    std::set<IdPair> carried;
+    for (size_t i = 0; i < p.size(); ++i)
+      for (uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+        if (nl.touching[k]) {
+          EXPECT_EQ(nl.shear[k].x, static_cast<double>(p.id[i]));
+          EXPECT_EQ(nl.shear[k].y, static_cast<double>(p.id[nl.partner[k]]));
+          carried.emplace(p.id[i], p.id[nl.partner[k]]);
+        }
+    for (const IdPair& c : carried) EXPECT_TRUE(live.count(c)) << c.first << " " << c.second;
+    size_t should = 0;  // the live pairs whose spheres both stayed
+    for (const IdPair& l : live)
+      should +=
+          std::count(p.id.begin(), p.id.end(), l.first) && std::count(p.id.begin(), p.id.end(), l.second);
+    EXPECT_EQ(carried.size(), should) << "round " << round;
+  }
 }
 
 TEST(NeighbourList, EmptyAndSingle) {

@@ -57,6 +57,10 @@ class NeighbourList {
   double skin = 0.0;
   PairHistory history;
   int64_t builds = 0;
+  // The candidates the last build tested by distance: its work, which
+  // grows with the spheres and their neighbours, not with the space they
+  // spread over (a sparse grid for a sparse cloud).
+  int64_t candidates_tested = 0;
 
   size_t pairs() const { return partner.size(); }
 
