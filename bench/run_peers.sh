@@ -6,6 +6,12 @@
 #
 #   bench/run_peers.sh [SIZES...]      SIZES from 1e4 1e5 1e6 (default: 1e4 1e5)
 #   CASES="settle dense" bench/run_peers.sh 1e5
+#   CASES=hopper bench/run_peers.sh 2e4 1e5
+#                                      the hopper of ../shared/peers/hopper/make_hopper.py
+#                                      (30 000 steps): demfem and LIGGGHTS only, the same
+#                                      triangles; the rate counts the spheres at the
+#                                      start (N x steps / loop seconds) for both, and the
+#                                      spheres left at the end are compared
 #   DEMFEM_BEFORE=/path/to/old/demfem bench/run_peers.sh 1e5
 #                                      also runs an older build in the same run
 #                                      (its rate and ratios in the "before" columns)
@@ -43,8 +49,36 @@ rate_of() { python3 -c "import json,sys; print('%.4e' % json.load(open(sys.argv[
 printf "%-7s %9s %12s %12s %12s %9s %9s %10s %10s %10s" case N demfem LAMMPS LIGGGHTS "vs LAMMPS" "vs LIGG." "B/p demfem" "B/p LAMMPS" "B/p LIGG."
 [[ -n "$before" ]] && printf " %12s %9s %9s" before "vs LAMMPS" "vs LIGG."
 printf "\n"
+hopper() {  # size: the hopper benchmark, demfem against LIGGGHTS
+  local size=$1 steps=${HOPPER_STEPS:-30000} d="$work/hopper-$1"
+  mkdir -p "$d"
+  python3 "$root/../shared/peers/hopper/make_hopper.py" "$size" "$steps" "$d" >/dev/null
+  /usr/bin/time -v "$demfem" run "$d/hopper.k" -o "$d/demfem" -q >"$d/demfem.log" 2>"$d/demfem.time"
+  # LIGGGHTS 3.8 crashes reading an STL with -screen none: the screen goes to a file.
+  (cd "$d" && /usr/bin/time -v liggghts -in in.hopper -log liggghts.log -screen liggghts.screen 2>liggghts.time)
+  python3 - "$d" "$steps" <<'PY'
+import json, re, sys
+d, steps = sys.argv[1], int(sys.argv[2])
+s = json.load(open(d + "/demfem/summary.json"))
+n0 = int(re.search(r"(\d+) atoms", open(d + "/atoms.data").read()).group(1))
+log = open(d + "/liggghts.log").read()
+loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", log).group(1))
+rows = [l.split() for l in log.splitlines() if re.match(r"^\s*\d+\s+\d+\s+[0-9.eE+-]+\s*$", l)]
+left_lig = int(rows[-1][1])
+dem = n0 * steps / s["wall_seconds"]
+lig = n0 * steps / loop
+print("%-7s %9d %12.3e %12s %12.3e %9s %9.2f   left: demfem %d, LIGGGHTS %d (%+.1f %%)" % (
+    "hopper", n0, dem, "-", lig, "-", dem / lig, s["particles"], left_lig,
+    100.0 * (s["particles"] - left_lig) / max(left_lig, 1)))
+PY
+}
+
 for c in $cases; do
   for size in "${sizes[@]}"; do
+    if [[ $c == hopper ]]; then
+      hopper "$size"
+      continue
+    fi
     read -r nx ny nz nsteps < <(lattice "$c" "$size")
     d="$work/$c-$size"
     mkdir -p "$d"
