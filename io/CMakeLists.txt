@@ -6,6 +6,8 @@ add_library(demfem_io
   src/de_keywords.cpp
   src/fem_keywords.cpp
   src/fem_build.cpp
+  src/stl_reader.cpp
+  src/stl_keyword.cpp
   src/coupling_keywords.cpp
   src/source_keywords.cpp
   src/bond_keywords.cpp

@@ -153,7 +153,7 @@ class DeckBuilder : public KeywordSink {
         shared_(file),
         run_(file, deck_),
         de_(file, deck_.dem),
-        fem_(file),
+        fem_(file, *this),
         couplings_(file),
         sources_(file),
         bonds_(file),
@@ -267,9 +267,12 @@ class DeckBuilder : public KeywordSink {
     deck_.couplings = couplings_.build(couplings, deck_.warnings);
     deck_.servos = couplings_.build_servos(couplings);
     lab_.build_volumes(deck_, fem_.part_sets());
-    // Injected spheres are numbered above every *NODE.
+    // Injected spheres are numbered above every *NODE, and above the nodes
+    // of *DEMFEM_SURFACE_STL (numbered above the rest by fem_.build).
     for (const NodeCard& nc : nodes) model.first_injected_id = std::max(model.first_injected_id, nc.nid + 1);
     model.first_injected_id = std::max(model.first_injected_id, after_generated);
+    for (int64_t nid : deck_.fem.node_id)
+      model.first_injected_id = std::max(model.first_injected_id, nid + 1);
     sources_.build(model);
     bonds_.build(model, BondSets{shared_.node_sets_, fem_.part_sets(), fem_.shell_sets()}, deck_.fem);
     run_.require_end_time();

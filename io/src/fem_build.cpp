@@ -1,7 +1,9 @@
 // Resolving the FE records into a fem::Model once the whole deck is read:
 // parts with their sections, materials and hourglass controls; the shell
 // elements and the nodes they use; sets, constraints, loads and prescribed
-// motions; the initial velocities of the FE nodes and of the spheres.
+// motions; the initial velocities of the FE nodes and of the spheres. The
+// parts of *DEMFEM_SURFACE_STL join the parts and their nodes and shells
+// the deck's, numbered above every id the deck uses.
 #include <algorithm>
 #include <map>
 
@@ -9,6 +11,13 @@
 #include "fem_keywords.hpp"
 
 namespace demfem::io {
+namespace {
+
+// The thickness of the shells of an STL part without a section, as a
+// fraction of the mesh's largest extent (docs/keywords.md).
+constexpr double kStlThickness = 0.01;
+
+}  // namespace
 
 struct FemKeywords::Build {
   FemKeywords& k;
@@ -19,6 +28,9 @@ struct FemKeywords::Build {
   std::vector<const SectionCard*> section_of;    // [parts]
   std::vector<int32_t> rigid_of;                 // [FE nodes] a rigid part index, or -1
   std::vector<std::vector<int32_t>> part_nodes;  // [parts] sorted node indices (filled on demand)
+  // The nodes the deck's *ELEMENT_SHELLs use come first (sorted by id), those
+  // of the STL surfaces after them: only the first are the deck's to name.
+  size_t deck_nodes = 0;
 
   [[noreturn]] void fail(const Where& w, const std::string& msg) const { k.fail(w, msg); }
 
@@ -32,8 +44,9 @@ struct FemKeywords::Build {
     return it != in.spheres.end() && it->first == nid ? static_cast<int64_t>(it->second) : -1;
   }
   int32_t fe(int64_t nid) const {
-    const auto it = std::lower_bound(out.node_id.begin(), out.node_id.end(), nid);
-    return it != out.node_id.end() && *it == nid ? static_cast<int32_t>(it - out.node_id.begin()) : -1;
+    const auto end = out.node_id.begin() + static_cast<std::ptrdiff_t>(deck_nodes);
+    const auto it = std::lower_bound(out.node_id.begin(), end, nid);
+    return it != end && *it == nid ? static_cast<int32_t>(it - out.node_id.begin()) : -1;
   }
   int sphere_part(int64_t pid) const {
     for (size_t p = 0; p < in.sphere_parts.size(); ++p)
@@ -71,6 +84,7 @@ struct FemKeywords::Build {
   }
 
   void materials_and_parts();
+  void stl_parts(std::map<int64_t, int32_t>& used);
   void elements();
   void constraints_and_loads();
   void velocities();
@@ -140,6 +154,73 @@ void FemKeywords::Build::materials_and_parts() {
     section_of.push_back(section);
     out.parts.push_back(std::move(p));
   }
+  stl_parts(used);
+}
+
+// *DEMFEM_SURFACE_STL: a PID that a *PART defines (its SECID a
+// *SECTION_SHELL) takes the triangles as its elements, with its section's
+// thickness (the mean of T1..T4) and its material (MID blank or the same);
+// any other PID is a new part of material MID, its shells 1 % of the
+// mesh's largest extent thick. Either way a *MAT_RIGID part.
+void FemKeywords::Build::stl_parts(std::map<int64_t, int32_t>& used) {
+  for (StlSurface& s : k.stl_surfaces_) {
+    const std::string part = "part " + str(s.pid);
+    if (const auto it = part_of.find(s.pid); it != part_of.end()) {
+      const fem::Part& p = out.parts[static_cast<size_t>(it->second)];
+      const PartCard* pc = nullptr;
+      for (const PartCard& c : in.shell_parts)
+        if (c.pid == s.pid) pc = &c;
+      const std::string card = " (*PART at " + pc->where.file + ":" + std::to_string(pc->where.line) + ")";
+      if (s.mid != 0 && s.mid != pc->mid)
+        fail(s.where, part + card + " has material " + str(pc->mid) + ", not MID " + str(s.mid) +
+                          ": leave MID blank for a part its *PART defines");
+      if (out.materials[static_cast<size_t>(p.material)].kind != fem::MaterialKind::Rigid)
+        fail(s.where, part + card + " is not a *MAT_RIGID part: the part of an STL file is a rigid body");
+      const std::array<double, 4>& t = section_of[static_cast<size_t>(it->second)]->t;
+      s.thickness = 0.25 * (t[0] + t[1] + t[2] + t[3]);
+      s.part = it->second;
+      continue;
+    }
+    if (sphere_part(s.pid) >= 0)
+      fail(s.where, part +
+                        " is a *PART of spheres (its SECID is 0 or a *SECTION_SOLID): give the STL part an "
+                        "id of its own, or a *PART with a *SECTION_SHELL");
+    if (s.mid == 0)
+      fail(s.where, part +
+                        ": field MID is required (the *MAT_RIGID of the part), unless a *PART with a "
+                        "*SECTION_SHELL defines the part");
+    const fem::Material* m = nullptr;
+    for (const MaterialCard& mc : k.materials_)
+      if (mc.m.id == s.mid) m = &mc.m;
+    for (const Material& e : in.elastic)
+      if (e.id == s.mid)
+        fail(s.where,
+             part + ": material " + str(s.mid) + " is a *MAT_ELASTIC; an STL part needs a *MAT_RIGID");
+    if (!m) fail(s.where, part + ": material " + str(s.mid) + " is not defined (*MAT_RIGID)");
+    if (m->kind != fem::MaterialKind::Rigid)
+      fail(s.where, part + ": material " + str(s.mid) + " is a " + k.material_keyword(s.mid) +
+                        "; an STL part needs a *MAT_RIGID");
+    const auto [mat, fresh] = used.emplace(s.mid, static_cast<int32_t>(out.materials.size()));
+    if (fresh) out.materials.push_back(*m);
+    fem::Part p;
+    p.id = s.pid;
+    p.title = s.file;
+    p.material = mat->second;
+    // No section: the thickness gives the rigid body its mass and the
+    // coupling its contact face (SFT t / 2 off the triangles); 1 % of the
+    // mesh's size keeps both independent of the units.
+    Vec3 lo = s.mesh.vertices.front(), hi = lo;
+    for (const Vec3& x : s.mesh.vertices)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], x[a]);
+        hi[a] = std::max(hi[a], x[a]);
+      }
+    s.thickness = kStlThickness * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    s.part = static_cast<int32_t>(out.parts.size());
+    part_of[p.id] = s.part;
+    section_of.push_back(nullptr);  // deck shells cannot join it (elements())
+    out.parts.push_back(std::move(p));
+  }
 }
 
 void FemKeywords::Build::elements() {
@@ -158,6 +239,13 @@ void FemKeywords::Build::elements() {
              element + "part " + str(s.pid) + " is not a shell part (its SECID is not a *SECTION_SHELL)");
       fail(where(s), element + "part " + str(s.pid) + " is not defined (*PART)");
     }
+    if (!section_of[static_cast<size_t>(it->second)])
+      for (const StlSurface& stl : k.stl_surfaces_)
+        if (stl.pid == s.pid)
+          fail(where(s),
+               "element " + str(s.eid) + ": part " + str(s.pid) + " is the part of a *DEMFEM_SURFACE_STL (" +
+                   stl.where.file + ":" + std::to_string(stl.where.line) +
+                   ") without a *PART: give it a *PART with a *SECTION_SHELL to add elements to it");
     part[e] = it->second;
   }
   {  // duplicate element ids: the later card is the error
@@ -209,10 +297,35 @@ void FemKeywords::Build::elements() {
     table.assign(static_cast<size_t>(ids.back() - lo + 1), -1);
     for (size_t i = 0; i < ids.size(); ++i) table[static_cast<size_t>(ids[i] - lo)] = static_cast<int32_t>(i);
   }
+  deck_nodes = ids.size();
   auto index = [&](int64_t nid) { return table.empty() ? fe(nid) : table[static_cast<size_t>(nid - lo)]; };
+  // The STL surfaces' nodes, numbered above every node id of the deck
+  // (*NODE, generated spheres, node sets), surface after surface, each's by
+  // first use: the ids stay sorted.
+  int64_t node_id = ids.empty() ? 0 : ids.back();
+  if (!in.nodes.empty()) node_id = std::max(node_id, in.nodes.back().nid);
+  if (!in.spheres.empty()) node_id = std::max(node_id, in.spheres.back().first);
+  for (const auto& [sid, members] : in.node_sets)
+    if (!members.empty()) node_id = std::max(node_id, members.back());
+  std::vector<int32_t> stl_first;  // [STL surfaces] the index of its first node
+  for (const StlSurface& s : k.stl_surfaces_) {
+    stl_first.push_back(static_cast<int32_t>(ids.size()));
+    for (const Vec3& x : s.mesh.vertices) {
+      ids.push_back(++node_id);
+      out.x0.push_back(x);
+    }
+  }
+  out.v0.resize(ids.size());
+  out.w0.resize(ids.size());
+  // Their shells' ids above every element id (the shells', the shell sets').
+  int64_t element_id = 0;
+  for (const ShellCard& s : shells) element_id = std::max(element_id, s.eid);
+  for (const auto& [sid, members] : k.shell_sets_)
+    if (!members.empty()) element_id = std::max(element_id, members.back());
   // One block per part that has elements, in part order; elements in card order.
   std::vector<size_t> count(out.parts.size(), 0);
   for (int32_t p : part) ++count[static_cast<size_t>(p)];
+  for (const StlSurface& s : k.stl_surfaces_) count[static_cast<size_t>(s.part)] += s.mesh.triangles.size();
   std::vector<int32_t> block_of(out.parts.size(), -1);
   for (size_t p = 0; p < out.parts.size(); ++p)
     if (count[p] > 0) {
@@ -242,6 +355,19 @@ void FemKeywords::Build::elements() {
     b.thickness.push_back(0.25 * t);
     if (out.materials[static_cast<size_t>(out.parts[p].material)].kind == fem::MaterialKind::Rigid)
       for (int32_t a : n) rigid_of[static_cast<size_t>(a)] = static_cast<int32_t>(p);
+  }
+  for (size_t q = 0; q < k.stl_surfaces_.size(); ++q) {
+    StlSurface& s = k.stl_surfaces_[q];
+    fem::ElementBlock& b = out.blocks[static_cast<size_t>(block_of[static_cast<size_t>(s.part)])];
+    const int32_t first = stl_first[q];
+    for (const std::array<int32_t, 3>& t : s.mesh.triangles) {
+      b.id.push_back(++element_id);
+      b.node.push_back({first + t[0], first + t[1], first + t[2], first + t[2]});
+      b.thickness.push_back(s.thickness);
+    }
+    for (size_t v = 0; v < s.mesh.vertices.size(); ++v)
+      rigid_of[static_cast<size_t>(first) + v] = s.part;  // a *MAT_RIGID part (stl_parts)
+    s.mesh = {};
   }
   std::vector<ShellCard>().swap(shells);
   std::vector<std::array<double, 4>>().swap(k.shell_thickness_);
@@ -424,7 +550,7 @@ void FemKeywords::Build::velocities() {
 
 void FemKeywords::build(const DeckView& in, fem::Model& out, Particles& spheres,
                         std::vector<std::string>& warnings) {
-  Build b{*this, in, out, spheres, {}, {}, {}, {}};
+  Build b{*this, in, out, spheres, {}, {}, {}, {}, 0};
   b.materials_and_parts();
   b.elements();
   b.constraints_and_loads();

@@ -124,6 +124,7 @@ bool FemKeywords::read(const KeywordBlock& b) {
       {"DAMPING_GLOBAL", [](F& k, const KeywordBlock& kb) { k.damping(kb); }},
       {"CONTROL_SUBCYCLE", [](F& k, const KeywordBlock& kb) { k.subcycle(kb); }},
       {"DEMFEM_RIGID_SHAPE", [](F& k, const KeywordBlock& kb) { k.rigid_shape(kb); }},
+      {"DEMFEM_SURFACE_STL", [](F& k, const KeywordBlock& kb) { k.surface_stl(kb); }},
   };
   return dispatch(*this, table, b);
 }

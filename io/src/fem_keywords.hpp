@@ -1,6 +1,6 @@
 #pragma once
 // The FE keywords of a deck (*SECTION_SHELL, *ELEMENT_SHELL, *MAT_RIGID,
-// sets, constraints, loads, initial velocities, ...). Their cards are read as
+// sets, constraints, loads, initial velocities, *DEMFEM_SURFACE_STL, ...). Their cards are read as
 // they come (fem_keywords.cpp) and resolved into a fem::Model once the nodes,
 // spheres, parts and curves of the whole deck are known (fem_build.cpp). The
 // sphere keywords stay in deck.cpp; the records both sides share are here.
@@ -20,6 +20,7 @@
 #include "demfem/fem/model.hpp"
 #include "demfem/io/keyword_reader.hpp"
 #include "keyword_family.hpp"
+#include "stl_reader.hpp"
 
 namespace demfem::io {
 
@@ -65,7 +66,10 @@ struct DeckView {
 
 class FemKeywords : public KeywordFamily {
  public:
-  explicit FemKeywords(std::string file) : KeywordFamily(std::move(file)) {}
+  // `sink`: the deck's reader, whose served files (a restart's) an STL
+  // file is taken from, and which keeps the STL files read from the disk
+  // among the deck's files (KeywordSink::included), for a checkpoint.
+  FemKeywords(std::string file, KeywordSink& sink) : KeywordFamily(std::move(file)), sink_(sink) {}
 
   bool read(const KeywordBlock& b) override;  // a whole keyword
   // The streamed ones (the shells) come card by card, then end.
@@ -173,6 +177,16 @@ class FemKeywords : public KeywordFamily {
     fem::RigidShape shape;  // part unresolved
     Where where;
   };
+  struct StlSurface {  // *DEMFEM_SURFACE_STL (stl_keyword.cpp)
+    int64_t pid, mid;
+    std::string file;  // FILE as the card gives it
+    StlMesh mesh;      // scaled by SCALE
+    Where where;
+    // Resolved by the build: the part (index into fem::Model::parts) and
+    // its shells' thickness.
+    int32_t part = -1;
+    double thickness = 0.0;
+  };
 
   struct Build;  // resolving the records (fem_build.cpp)
 
@@ -203,6 +217,10 @@ class FemKeywords : public KeywordFamily {
   void damping(const KeywordBlock& b);
   void subcycle(const KeywordBlock& b);
   void rigid_shape(const KeywordBlock& b);
+  void surface_stl(const KeywordBlock& b);
+  // The bytes of the STL file `path` (resolved): a restart's served copy,
+  // else the disk's, kept among the deck's files.
+  const std::string& stl_bytes(const std::string& path, const Where& w, const std::string& context);
 
   std::vector<SectionCard> sections_;
   std::vector<HourglassCard> hourglasses_;
@@ -223,7 +241,9 @@ class FemKeywords : public KeywordFamily {
   fem::Subcycle subcycle_;
   bool subcycle_given_ = false;
   std::vector<ShapeCard> shapes_;
+  std::vector<StlSurface> stl_surfaces_;
   std::vector<std::string> warnings_;
+  KeywordSink& sink_;
 };
 
 }  // namespace demfem::io
