@@ -8,8 +8,8 @@
 #   CASES="settle dense" bench/run_peers.sh 1e5
 #   CASES=hopper bench/run_peers.sh 2e4 1e5
 #                                      the hopper of ../shared/peers/hopper/make_hopper.py
-#                                      (30 000 steps): demfem and LIGGGHTS only, the same
-#                                      triangles; the rate counts the spheres at the
+#                                      (30 000 steps): demfem and LIGGGHTS only, both
+#                                      reading hopper.stl (bench/hopper_stl_deck.py); the rate counts the spheres at the
 #                                      start (N x steps / loop seconds) for both, and the
 #                                      spheres left at the end are compared
 #   DEMFEM_BEFORE=/path/to/old/demfem bench/run_peers.sh 1e5
@@ -53,7 +53,8 @@ hopper() {  # size: the hopper benchmark, demfem against LIGGGHTS
   local size=$1 steps=${HOPPER_STEPS:-30000} d="$work/hopper-$1"
   mkdir -p "$d"
   python3 "$root/../shared/peers/hopper/make_hopper.py" "$size" "$steps" "$d" >/dev/null
-  /usr/bin/time -v "$demfem" run "$d/hopper.k" -o "$d/demfem" -q >"$d/demfem.log" 2>"$d/demfem.time"
+  python3 "$root/bench/hopper_stl_deck.py" "$d"  # demfem reads the same hopper.stl
+  /usr/bin/time -v "$demfem" run "$d/hopper_stl.k" -o "$d/demfem" -q >"$d/demfem.log" 2>"$d/demfem.time"
   # LIGGGHTS 3.8 crashes reading an STL with -screen none: the screen goes to a file.
   (cd "$d" && /usr/bin/time -v liggghts -in in.hopper -log liggghts.log -screen liggghts.screen 2>liggghts.time)
   python3 - "$d" "$steps" <<'PY'
