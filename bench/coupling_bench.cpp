@@ -77,9 +77,11 @@ int main(int argc, char** argv) {
   dm.de.law = NormalLaw::Hertz;
   dm.de.cor = 0.5;
   dm.de.fric = 0.5;
-  dm.body_loads.push_back({2, -1, 9.81});
-  dm.time.end_time = 1.0;
-  dm.time.dtinit = 8e-6;
+  Loading loading;
+  loading.body_loads.push_back({2, -1, 9.81});
+  TimeControl time;
+  time.end_time = 1.0;
+  time.dtinit = 8e-6;
   Particles p;
   for (size_t k = 0; k < n_spheres; ++k) {
     const size_t layer = k / (static_cast<size_t>(per_row) * per_row);
@@ -118,8 +120,8 @@ int main(int argc, char** argv) {
       if (x.x < 1e-9 || x.y < 1e-9 || x.x > L - 1e-9 || x.y > L - 1e-9)
         fm.constraints.push_back({static_cast<int32_t>(i), 7u});
     }
-  Simulation dem(std::move(dm), std::move(p));
-  fem::Structure fem(std::move(fm));
+  Simulation dem(std::move(dm), std::move(p), loading, time);
+  fem::Structure fem(std::move(fm), loading);
   const double dt = std::min(dem.dt(), fem.stable_time_step());
   dem.set_time_step(dt);
   fem.set_time_step(dt);
