@@ -10,6 +10,7 @@
 #include <random>
 
 #include "demfem/core/neighbour_list.hpp"
+#include "demfem/core/spatial_sort.hpp"
 
 namespace {
 
@@ -45,14 +46,9 @@ void BM_NeighbourBuild(benchmark::State& state) {
   NeighbourList nl;
   nl.skin = 0.2;
   // sorted by cell, as a Simulation keeps them
-  nl.build(p, domain, {});
-  std::vector<uint32_t> order(p.size());
-  for (uint32_t k = 0; k < order.size(); ++k) order[k] = k;
-  const auto& key = nl.sort_keys();
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] < key[b]; });
-  p.permute(order);
-  nl = NeighbourList{};
-  nl.skin = 0.2;
+  double r_min = p.radius[0];
+  for (double r : p.radius) r_min = std::min(r_min, r);
+  p.permute(spatial_sort_order(p, domain, 2.0 * r_min + nl.skin));
   for (auto _ : state) {
     nl.build(p, domain, {});
     benchmark::DoNotOptimize(nl.partner.data());
