@@ -53,15 +53,6 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   nl_.history.twisting = wc_.twisting = cp_.options.twisting;
   nl_.history.normal_velocity = cp_.law == NormalLaw::Linear;
   half_skin_ = 0.5 * nl_.skin;
-  for (int k = 0; k < 3; ++k) {
-    const bool open = !model_.domain.bounded || model_.domain.periodic[k];
-    keep_lo_[k] = open ? -std::numeric_limits<double>::infinity() : model_.domain.lo[k];
-    keep_hi_[k] = open ? std::numeric_limits<double>::infinity() : model_.domain.hi[k];
-    if (model_.active_region.active) {
-      keep_lo_[k] = std::max(keep_lo_[k], model_.active_region.lo[k]);
-      keep_hi_[k] = std::min(keep_hi_[k], model_.active_region.hi[k]);
-    }
-  }
   rebuild(true);
   if (injectors_.empty()) {
     dt_ = stable_time_step(model_, cp_, p_, time_control_, loading_.body_acceleration(0.0));
@@ -272,16 +263,14 @@ Status Simulation::step(bool energy, bool record) {
   Vec3* __restrict t = p_.t.data();
   const double* __restrict im = p_.inv_mass.data();
   const double* __restrict ii = p_.inv_inertia.data();
-  const Vec3 lo = keep_lo_, hi = keep_hi_;
   double vmax2 = 0.0;
   Vec3 force_sum;           // changes the momentum (the body load's work) without a division per sphere
   bool non_finite = false;  // std::max drops a NaN: this flag keeps it
-  bool outside = false;
-  // One pass: kick, drift, clear the force for the next evaluation, and
-  // note spheres that left the domain (lo/hi are +-inf along open axes).
-  auto left = [&](const Vec3& q) {
-    return (q.x < lo.x) | (q.x > hi.x) | (q.y < lo.y) | (q.y > hi.y) | (q.z < lo.z) | (q.z > hi.z);
-  };
+  // One pass: kick, drift, clear the force for the next evaluation. A
+  // sphere that left the domain or the active region goes at the next
+  // build of the lists (rebuild), as LAMMPS and LIGGGHTS drop lost atoms
+  // when they reneighbour: a discharge does not rebuild on every sphere
+  // that leaves.
   if (rotations_) {
     for (size_t i = 0; i < n; ++i) {
       v[i] += kick * (im[i] * f[i] + g);
@@ -294,7 +283,6 @@ Status Simulation::step(bool energy, bool record) {
       // Bitwise on purpose (no branch in the loop): ints, not bools.
       non_finite |= static_cast<int>(!(v2 <= std::numeric_limits<double>::max())) |
                     static_cast<int>(!finite_fast(x[i]));
-      outside |= left(x[i]);
     }
   } else {
     for (size_t i = 0; i < n; ++i) {
@@ -307,7 +295,6 @@ Status Simulation::step(bool energy, bool record) {
       // Bitwise on purpose (no branch in the loop): ints, not bools.
       non_finite |= static_cast<int>(!(v2 <= std::numeric_limits<double>::max())) |
                     static_cast<int>(!finite_fast(x[i]));
-      outside |= left(x[i]);
     }
   }
   started_ = true;
@@ -334,7 +321,7 @@ Status Simulation::step(bool energy, bool record) {
     }
   }
   // A bond that broke lets its pair into the list: the contact takes over.
-  if (moved_bound_ > half_skin_ || outside || injected || bonds_.changed()) {
+  if (moved_bound_ > half_skin_ || injected || bonds_.changed()) {
     try {
       rebuild(false);
     } catch (const Error& e) {

@@ -300,9 +300,8 @@ class Simulation {
   double growth_pending_ = 0.0;
   double growth_contact_work(double dr, const std::vector<PointContact>& surface) const;
   double half_skin_ = 0.0;
-  bool started_ = false;    // v holds half-step values
-  Vec3 gravity_;            // body acceleration of the last force evaluation
-  Vec3 keep_lo_, keep_hi_;  // spheres outside leave the domain (+-inf: open)
+  bool started_ = false;  // v holds half-step values
+  Vec3 gravity_;          // body acceleration of the last force evaluation
   bool rotations_ = true;
   bool locked_ = false;
   std::string error_;
