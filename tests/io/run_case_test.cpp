@@ -112,6 +112,10 @@ TEST_F(RunCase, SummaryJson) {
   EXPECT_NEAR(std::stod(json_value(json, "dt")), 1e-5, 1e-15);
   EXPECT_EQ(json_value(json, "particles"), "3");
   EXPECT_EQ(std::stol(json_value(json, "contacts")), s.contacts);
+  // The build of the start at least, and no more than one a step.
+  EXPECT_GE(std::stol(json_value(json, "neighbour_builds")), 1);
+  EXPECT_LE(std::stol(json_value(json, "neighbour_builds")), 101);
+  EXPECT_EQ(std::stol(json_value(json, "neighbour_builds")), s.neighbour_builds);
   EXPECT_GE(std::stod(json_value(json, "wall_seconds")), 0.0);
   EXPECT_GT(std::stod(json_value(json, "particle_steps_per_second")), 0.0);
   EXPECT_EQ(json.front(), '{');
