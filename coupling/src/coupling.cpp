@@ -363,6 +363,9 @@ namespace demfem::coupling {
 
 void DeSurfaceCoupling::restored() {
   if (!boxes_.empty()) broad_->set_segments(boxes_);
+  centre_.resize(coupled_.size());
+  radius_.resize(coupled_.size());
+  list_active();
 }
 
 }  // namespace demfem::coupling

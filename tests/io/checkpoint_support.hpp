@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "demfem/io/deck.hpp"
 #include "demfem/io/run_case.hpp"
 #include "demfem/world/world.hpp"
+#include "support/io_support.hpp"
 
 namespace demfem::test {
 
@@ -100,10 +100,6 @@ inline void expect_result_files_resume(const std::filesystem::path& dir, std::st
   const io::Summary r = io::restart_case(cp, again);
   ASSERT_EQ(r.status, "ok") << r.message;
   EXPECT_EQ(r.steps, s.steps);
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   for (const char* f : {"glstat.csv", "rcforc.csv", "rbforc.csv"}) {
     if (!fs::exists(dir / "whole.out" / f)) continue;
     const std::string whole = slurp(dir / "whole.out" / f);

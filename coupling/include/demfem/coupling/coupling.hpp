@@ -119,7 +119,6 @@ class DeSurfaceCoupling {
     a("candidates/start", cand_.start);
     a("candidates/segment", cand_.segment);
     a("candidates/clearance", cand_clear_);
-    a("active", active_);
     a("sphere_moved", sphere_moved_);
     a("segment_moved", seg_moved_);
     a("moved_everywhere", moved_everywhere_);
@@ -127,8 +126,6 @@ class DeSurfaceCoupling {
     a("moved_nodes", moved_nodes_);
     archive_member(a, "boxes/lo", boxes_, &Box::lo);
     archive_member(a, "boxes/hi", boxes_, &Box::hi);
-    a("centre", centre_);
-    a("radius", radius_);
     a("margin", margin_);
     a("steps_since_search", steps_since_search_);
     a("searches", searches_);
@@ -159,7 +156,8 @@ class DeSurfaceCoupling {
   }
   // After a checkpoint was read: the broad phase gets the last search's
   // boxes back (spheres injected before the next search are looked up
-  // against them, as in the run that wrote it).
+  // against them, as in the run that wrote it); the spheres with
+  // candidates follow from them, the scratch takes the coupled count.
   void restored();
 
  private:

@@ -74,18 +74,17 @@ class RigidBody {
   const Mat3& rotation() const { return q_; }          // reference orientation -> now (rows)
 
   // The body's run state (base/state_archive.hpp); its mass and principal
-  // moments are the model's.
+  // moments are the model's, its rotation since the reference follows from
+  // the axes now (restored()).
   template <class A>
   void archive(A& a) {
     a("x", x_);
     a("v", v_);
     a("angular_momentum", l_);
     a("w", w_);
-    for (int k = 0; k < 3; ++k) {
-      a(("axes_now/" + std::to_string(k)).c_str(), r_[static_cast<size_t>(k)]);
-      a(("rotation/" + std::to_string(k)).c_str(), q_[static_cast<size_t>(k)]);
-    }
+    for (int k = 0; k < 3; ++k) a(("axes_now/" + std::to_string(k)).c_str(), r_[static_cast<size_t>(k)]);
   }
+  void restored() { update_rotation_matrix(); }
 
  private:
   // The angular velocity for the body axes `r` (rows) with the components

@@ -184,6 +184,11 @@ class Structure {
     }
   }
 
+  // After a checkpoint was read into the state: what follows from it.
+  void restored() {
+    for (RigidBody& b : bodies_) b.restored();
+  }
+
   // Recomputes the forces at the current state (loads, then elements); a
   // coupling or a host that changed positions may call it. Subcycled
   // membranes (*CONTROL_SUBCYCLE) start a new interval here.

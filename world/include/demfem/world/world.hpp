@@ -237,6 +237,7 @@ class World {
   // After a checkpoint was read into the state (io::read_checkpoint).
   void restored() {
     sim_->restored();
+    if (fem_) fem_->restored();
     for (coupling::DeSurfaceCoupling& c : couplings_) c.restored();
   }
 
