@@ -172,8 +172,10 @@ void DeSurfaceCoupling::list_active() {
     if (cand_.start[k + 1] > cand_.start[k]) active_.push_back(static_cast<uint32_t>(k));
 }
 
-void DeSurfaceCoupling::add_local_motion(const Particles& p, const fem::Structure& fem, double dt) {
-  for (const uint32_t k : active_) sphere_moved_[k] += dt * norm(p.v[coupled_[k]]);
+void DeSurfaceCoupling::add_local_motion(const Particles& p, const fem::Structure& fem, double dt,
+                                         bool surface_still) {
+  for (size_t k = 0; k < coupled_.size(); ++k) sphere_moved_[k] += dt * norm(p.v[coupled_[k]]);
+  if (surface_still) return;  // no node moves: no segment's bound grows
   // A segment's points are convex combinations of its nodes: none moves
   // further than its fastest node.
   const std::vector<Vec3>& vel = fem.velocities();
@@ -226,19 +228,27 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
     centre_[k] = p.x[coupled_[k]];
     radius_[k] = p.radius[coupled_[k]];
   }
+  query_fresh(fem);
+}
+
+void DeSurfaceCoupling::query_fresh(const fem::Structure& fem) {
   if (fresh_.empty()) {
     list_active();
     return;
   }
-  // The new spheres against the segment boxes of the last search: as good as
-  // that search, since the displacement bounds since then still hold.
-  std::vector<Vec3> c(fresh_.size());
-  std::vector<double> r(fresh_.size());
+  // The spheres of fresh_ against the segment boxes of the last search,
+  // inflated by how far any node may have moved since: every segment now
+  // within the margin of such a sphere is found, and the exact gaps keep
+  // those within it. Each starts its own displacement bound here.
+  fresh_centre_.resize(fresh_.size());
+  fresh_radius_.resize(fresh_.size());
   for (size_t f = 0; f < fresh_.size(); ++f) {
-    c[f] = centre_[fresh_[f]];
-    r[f] = radius_[fresh_[f]];
+    fresh_centre_[f] = centre_[fresh_[f]];
+    fresh_radius_[f] = radius_[fresh_[f]];
+    sphere_moved_[fresh_[f]] = 0.0;
   }
-  broad_->query(c.data(), r.data(), fresh_.size(), margin_, fresh_cand_);
+  broad_->query(fresh_centre_.data(), fresh_radius_.data(), fresh_.size(), margin_ + moved_nodes_,
+                fresh_cand_);
   const std::vector<Vec3>& x = fem.positions();
   // Merge: rebuild the rows with the fresh spheres' pruned candidates in place.
   remapped_.start.assign(coupled_.size() + 1, 0);
@@ -267,6 +277,20 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
   std::swap(cand_, remapped_);
   std::swap(cand_clear_, remapped_clear_);
   list_active();
+}
+
+void DeSurfaceCoupling::requery_moved(const Particles& p, const fem::Structure& fem) {
+  fresh_.clear();
+  const double limit = 0.5 * margin_;
+  for (size_t k = 0; k < coupled_.size(); ++k)
+    if (sphere_moved_[k] > limit) fresh_.push_back(static_cast<uint32_t>(k));
+  if (fresh_.empty()) return;
+  for (const uint32_t k : fresh_) {
+    centre_[k] = p.x[coupled_[k]];
+    radius_[k] = p.radius[coupled_[k]];
+  }
+  query_fresh(fem);
+  requeries_ += static_cast<int64_t>(fresh_.size());
 }
 
 void DeSurfaceCoupling::search(const Particles& p, const fem::Structure& fem) {
@@ -337,19 +361,26 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
       rekey_history(p);
       seen_layout_ = dem.layout_changes();
     }
-    // How far anything may have moved since the last search.
-    double vs2 = 0.0, vn2 = 0.0;
-    for (uint32_t i : coupled_) vs2 = std::max(vs2, norm2(p.v[i]));
+    // How far the surface may have moved since the last search (its
+    // fastest node); each sphere keeps its own bound (add_local_motion).
+    double vn2 = 0.0;
     const std::vector<Vec3>& vel = fem.velocities();
     for (uint32_t a : surface_nodes_) vn2 = std::max(vn2, norm2(vel[a]));
-    moved_spheres_ += dt * std::sqrt(vs2);
     moved_nodes_ += dt * std::sqrt(vn2);
     ++steps_since_search_;
+    // A segment left out of a sphere's candidates was a margin away when
+    // the sphere was last looked up: the list holds while the sphere's own
+    // bound and the surface's (with any growth of the radii) stay under half
+    // of it each. The surface past its half: every sphere searched again;
+    // a sphere past its own: that sphere alone, so that the fastest sphere
+    // (one falling out of a hopper) does not search the slow bulk again.
     if (searches_ == 0 || steps_since_search_ >= def_.bsort ||
-        std::max(moved_spheres_, moved_nodes_) > 0.5 * margin_)
+        moved_nodes_ + moved_spheres_ > 0.5 * margin_) {
       search(p, fem);
-    else
-      add_local_motion(p, fem, dt);
+    } else {
+      add_local_motion(p, fem, dt, vn2 == 0.0);
+      requery_moved(p, fem);
+    }
   } catch (const std::exception& e) {  // bad_alloc in the search: the step still never throws
     error_ = std::string("DE-to-surface coupling search failed: ") + e.what();
     return Status::OutOfMemory;

@@ -188,5 +188,47 @@ TEST(CouplingContact, FastSphereNeverMissesAThinMovingShell) {
   }
 }
 
+TEST(CouplingContact, AFastSphereIsLookedUpAloneAndStillBounces) {
+  // A sphere resting on a fixed plate of 20 x 20 quads and another falling
+  // onto it from 2 cm at 5 m/s (a hopper's outflow beside its bulk): the fast
+  // one outruns half the margin every few steps and is looked up again on
+  // its own; the slow one keeps its candidates and its contact, and the plate
+  // is never searched again for every sphere (BSORT out of reach).
+  for (coupling::BroadPhaseKind kind : {coupling::BroadPhaseKind::FclTree, coupling::BroadPhaseKind::Grid}) {
+    Model m = sphere_model(1e9);
+    Loading dem_loading;
+    dem_loading.body_loads.push_back({2, -1, kG});
+    const double r = 1e-3;
+    Particles p;
+    test::add_sphere(p, m, 1, r, {-0.2, 0.0, r + kPlateHalfThickness});
+    test::add_sphere(p, m, 2, r, {0.2, 0.0, 0.02}, {0.0, 0.0, -5.0});
+    CouplingDefinition def;
+    def.bsort = 1000000;
+    def.damp = 0.2;
+    CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(1.0, 20), def, 1e-6, kind,
+                   std::move(dem_loading));
+    const double mg = run.dem->particles().mass(0) * kG;
+    double lowest = 1.0, up = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+      ASSERT_EQ(run.step(), Status::Ok);
+      const Particles& q = run.dem->particles();
+      const size_t fast = q.id[0] == 2 ? 0 : 1;
+      lowest = std::min(lowest, q.x[fast].z);
+      up = std::max(up, q.v[fast].z);
+    }
+    EXPECT_GT(lowest, kPlateHalfThickness) << "the fast sphere went through the plate";
+    EXPECT_GT(up, 1.0) << "it bounced";
+    EXPECT_EQ(run.coupling->searches(), 1) << "the slow sphere's candidates were searched again";
+    // 5 m/s for 20 mm and back in 1e-6 s steps, a margin of 0.4 r: about a
+    // hundred lookups of the fast sphere.
+    EXPECT_GT(run.coupling->requeries(), 50);
+    EXPECT_LT(run.coupling->requeries(), 1000);
+    // The resting sphere carries its weight (the bouncing one, its own).
+    run.step();
+    EXPECT_EQ(run.coupling->contacts(), 1);
+    EXPECT_NEAR(norm(run.surface_force()), mg, 1e-3 * mg);
+  }
+}
+
 }  // namespace
 }  // namespace demfem

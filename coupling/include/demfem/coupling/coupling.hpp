@@ -65,7 +65,10 @@ class DeSurfaceCoupling {
   const Overlap& deepest() const { return deepest_; }
   int64_t deep_contacts() const { return deep_contacts_; }
   void set_deep_fraction(double f) { deep_fraction_ = f; }
-  int64_t searches() const { return searches_; }  // broad-phase searches so far
+  int64_t searches() const { return searches_; }  // broad-phase searches of every sphere so far
+  // Spheres looked up again on their own (their bound past half the margin)
+  // between those searches, so far.
+  int64_t requeries() const { return requeries_; }
   size_t candidates() const { return cand_.pairs(); }
   const std::vector<SurfaceForce>& surface_forces() const { return part_force_; }
   // The contacts of the last call as the spheres feel them (the force on
@@ -129,6 +132,7 @@ class DeSurfaceCoupling {
     a("margin", margin_);
     a("steps_since_search", steps_since_search_);
     a("searches", searches_);
+    a("requeries", requeries_);
     archive_member(a, "history/k", history_, &History::k);
     archive_member(a, "history/id", history_, &History::id);
     archive_member(a, "history/normal", history_, &History::normal);
@@ -230,13 +234,20 @@ class DeSurfaceCoupling {
   // the new local indices and searches only for the spheres that are new.
   void remap_candidates(const Particles& p, const fem::Structure& fem, const std::vector<uint32_t>& map,
                         size_t old_size);
+  // Looks up the spheres of fresh_ (centre_ and radius_ current) against
+  // the last search's boxes and puts their pruned candidates in their rows;
+  // their displacement bounds start again. Lists the active spheres.
+  void query_fresh(const fem::Structure& fem);
+  // Between searches: looks up again each sphere whose own bound passed
+  // half the margin.
+  void requery_moved(const Particles& p, const fem::Structure& fem);
   // The gap between coupled sphere k (centre_ and radius_ current) and
   // segment sg: the exact distance less the contact reach (radius + half
   // thickness); negative when they touch.
   double gap(size_t k, uint32_t sg, const std::vector<Vec3>& x) const;
   // Adds this step's motion to each sphere's and each segment's own
-  // displacement bound (the spheres with candidates; every segment).
-  void add_local_motion(const Particles& p, const fem::Structure& fem, double dt);
+  // displacement bound (the segments' unless `surface_still`: no node moved).
+  void add_local_motion(const Particles& p, const fem::Structure& fem, double dt, bool surface_still);
   bool coupled(const Particles& p, size_t i) const;  // by its part or its id
 
   CouplingDefinition def_;
@@ -284,7 +295,7 @@ class DeSurfaceCoupling {
   // or a jittering node elsewhere does not wake every candidate.
   std::vector<double> cand_clear_;
   std::vector<uint32_t> active_;      // positions in coupled_ with candidates, ascending
-  std::vector<double> sphere_moved_;  // [coupled] sum of dt |v| since the last search
+  std::vector<double> sphere_moved_;  // [coupled] sum of dt |v| since the sphere was last looked up
   std::vector<double> seg_moved_;     // [segments] sum of dt max |v| of its nodes since the last search
   std::vector<double> node_speed_;    // scratch [FE nodes]: |v| of the surface nodes
   // Displacements every sphere or segment may have made since the last search
@@ -294,20 +305,24 @@ class DeSurfaceCoupling {
   std::vector<Vec3> centre_;  // scratch [coupled]
   std::vector<double> radius_;
   double margin_ = 0.0;
-  // The largest displacements since the last search (the fastest sphere's,
-  // the fastest surface node's): past half the margin, a search.
+  // What every sphere's surface may have moved since the last search beside
+  // its velocity's (grown radii), and the fastest surface node's
+  // displacement: their sum past half the margin, a search.
   double moved_spheres_ = 0.0, moved_nodes_ = 0.0;
   // Fills active_ from cand_.
   void list_active();
   int64_t steps_since_search_ = 0;
   int64_t searches_ = 0;
+  int64_t requeries_ = 0;
   // Contact history, sorted by k; rebuilt every call (old/new swap).
   std::vector<History> history_, next_history_;
   std::vector<std::pair<int64_t, uint32_t>> id_to_k_;  // scratch of rekey_history
   std::vector<ClosestPoint> scratch_;                  // per sphere: the candidates' closest points
   std::vector<uint32_t> scratch_seg_;
   std::vector<uint32_t> order_, accepted_;
-  std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates
+  std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates and query_fresh
+  std::vector<Vec3> fresh_centre_;
+  std::vector<double> fresh_radius_;
   Candidates remapped_, fresh_cand_;
   std::vector<double> remapped_clear_, remapped_moved_;
   int64_t contacts_ = 0;
