@@ -12,6 +12,7 @@ namespace {
 
 constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 constexpr int kMaxClasses = 8;
+constexpr double kDenseCellsPerSphere = 16.0;
 
 // One grid of the cell list: spheres of one size class binned by cell, the
 // cell the class's interaction range. Dense (every cell of the spheres'
@@ -104,9 +105,8 @@ struct Classes {
   size_t members[kMaxClasses] = {};  // spheres in each class
 };
 
-Classes classify(const Particles& p) {
+void classify(const Particles& p, Classes& c) {
   const size_t n = p.size();
-  Classes c;
   c.rmin = c.rmax = p.radius[0];
   c.lo = c.hi = p.x[0];
   for (size_t i = 0; i < n; ++i) {
@@ -119,19 +119,25 @@ Classes classify(const Particles& p) {
   }
   c.count = std::min(kMaxClasses, 1 + static_cast<int>(std::floor(std::log2(c.rmax / c.rmin))));
   c.of.resize(n);
+  for (int k = 0; k < kMaxClasses; ++k) {
+    c.rmax_of[k] = 0.0;
+    c.members[k] = 0;
+  }
   for (size_t i = 0; i < n; ++i) {
     const int k = size_class(p.radius[i], c.rmin, c.count);
     c.of[i] = static_cast<uint8_t>(k);
     c.rmax_of[k] = std::max(c.rmax_of[k], p.radius[i]);
     ++c.members[k];
   }
-  return c;
 }
 
 // The grid of one class: the cell the largest interaction range `h` in it;
-// dense when that makes at most about two cells per sphere (counted in
-// doubles: the spans may be huge), else sparse; a periodic axis keeps at
-// least three cells.
+// dense when that makes at most kDenseCellsPerSphere cells per sphere
+// (counted in doubles: the spans may be huge), else sparse; a periodic axis
+// keeps at least three cells. An empty dense cell costs a few nanoseconds
+// of a build, a sparse one's 27 hashed look-ups per sphere some hundreds:
+// a hopper's spheres, whose box also spans the stream under the outlet,
+// stay dense; a cloud spread far apart goes sparse.
 void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, double h, size_t members) {
   double dims[3];
   for (int k = 0; k < 3; ++k) {
@@ -151,7 +157,7 @@ void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, do
       dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / h);
     }
   }
-  const double max_cells = 2.0 * static_cast<double>(members) + 1000.0;
+  const double max_cells = kDenseCellsPerSphere * static_cast<double>(members) + 65536.0;
   g.sparse = dims[0] * dims[1] * dims[2] > max_cells;
   for (int k = 0; k < 3; ++k) {
     g.dims_sparse[k] = static_cast<int64_t>(std::min(dims[k], Grid::kMaxSparse));
@@ -163,12 +169,21 @@ void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, do
 // Counting sort of each class into its dense grid, or a sort by cell key
 // into its sparse one (sphere order kept within a cell either way), then
 // the copies the search reads in cell order.
-void bin(Grid* grids, const Classes& c, const Particles& p) {
+struct Bins {
+  std::vector<uint32_t> cell_of;                                   // [n] dense cell of each sphere
+  std::vector<std::pair<Grid::Key, uint32_t>> keyed[kMaxClasses];  // sparse: (cell, sphere)
+  std::vector<uint32_t> cursor[kMaxClasses];                       // dense: next free place in each cell
+};
+
+void bin(Grid* grids, const Classes& c, const Particles& p, Bins& bins) {
   const size_t n = p.size();
-  std::vector<uint32_t> cell_of(n);
-  std::vector<std::pair<Grid::Key, uint32_t>> keyed[kMaxClasses];
-  for (int k = 0; k < c.count; ++k)
+  std::vector<uint32_t>& cell_of = bins.cell_of;
+  cell_of.resize(n);
+  std::vector<std::pair<Grid::Key, uint32_t>>* keyed = bins.keyed;
+  for (int k = 0; k < c.count; ++k) {
+    keyed[k].clear();
     if (grids[k].sparse) keyed[k].reserve(c.members[k]);
+  }
   for (size_t i = 0; i < n; ++i) {
     Grid& g = grids[c.of[i]];
     if (g.sparse) {
@@ -211,7 +226,7 @@ void bin(Grid* grids, const Classes& c, const Particles& p) {
     for (size_t q = 0; q < g.cells(); ++q) g.cell_start[q + 1] += g.cell_start[q];
   }
   {
-    std::vector<std::vector<uint32_t>> cursor(static_cast<size_t>(c.count));
+    std::vector<uint32_t>* cursor = bins.cursor;
     for (int k = 0; k < c.count; ++k)
       if (c.members[k] && !grids[k].sparse)
         cursor[k].assign(grids[k].cell_start.begin(), grids[k].cell_start.end() - 1);
@@ -331,10 +346,35 @@ void search(const Particles& p, const Domain& domain, const Grid* grids, const C
 
 }  // namespace
 
+struct NeighbourList::Scratch {
+  Classes classes;
+  Grid grids[kMaxClasses];
+  Bins bins;
+  Live live, sorted;
+  std::vector<uint32_t> new_of_old, order;
+};
+
+NeighbourList::ScratchPtr::ScratchPtr() noexcept = default;
+NeighbourList::ScratchPtr::ScratchPtr(const ScratchPtr&) noexcept {}
+NeighbourList::ScratchPtr& NeighbourList::ScratchPtr::operator=(const ScratchPtr&) noexcept { return *this; }
+NeighbourList::ScratchPtr::ScratchPtr(ScratchPtr&&) noexcept = default;
+NeighbourList::ScratchPtr& NeighbourList::ScratchPtr::operator=(ScratchPtr&&) noexcept = default;
+NeighbourList::ScratchPtr::~ScratchPtr() = default;
+
+void NeighbourList::Live::clear() {
+  pair.clear();
+  shear.clear();
+  roll.clear();
+  twist.clear();
+  vn_prev.clear();
+}
+
 void NeighbourList::build(const Particles& p, const Domain& domain, const std::vector<uint32_t>& old_of_new) {
   const size_t n = p.size();
   const size_t old_n = row_start.empty() ? 0 : row_start.size() - 1;
   ++builds;
+  if (!scratch_.p) scratch_.p = std::make_unique<Scratch>();
+  Scratch& sc = *scratch_.p;
   for (int a = -1; a <= 1; ++a)
     for (int b = -1; b <= 1; ++b)
       for (int c = -1; c <= 1; ++c) {
@@ -343,47 +383,61 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
                domain.periodic[2] ? c * domain.length(2) : 0.0};
         shift[(a + 1) + 3 * (b + 1) + 9 * (c + 1)] = s;
       }
-  // Keep the live contacts (under their new indices) and free the old list
-  // before building the new one, so that the two lists never coexist.
-  Live live = save_live_contacts(n, old_n, old_of_new);
+  // Keep the live contacts (under their new indices); the old list's
+  // arrays then take the new one in place (their capacity reused: the two
+  // lists never coexist, and a rebuild allocates only when the list grew).
+  save_live_contacts(n, old_n, old_of_new, sc.live);
   const size_t old_pairs = partner.size();
-  release();
-  std::vector<uint32_t> new_row_start(n + 1, 0);
-  std::vector<uint32_t> new_partner;
-  std::vector<uint8_t> new_image;
-  new_partner.reserve(old_pairs + old_pairs / 8 + 16);
-  new_image.reserve(old_pairs + old_pairs / 8 + 16);
+  row_start.assign(n + 1, 0);
+  partner.clear();
+  image.clear();
+  partner.reserve(old_pairs + old_pairs / 8 + 16);
+  image.reserve(old_pairs + old_pairs / 8 + 16);
   if (n > 0) {
-    const Classes classes = classify(p);
+    Classes& classes = sc.classes;
+    classify(p, classes);
     // One grid per non-empty class, cell = the largest interaction range in it.
-    Grid grids[kMaxClasses];
+    Grid* grids = sc.grids;
     for (int c = 0; c < classes.count; ++c)
       if (classes.members[c] > 0)
         size_grid(grids[c], domain, classes.lo, classes.hi, 2.0 * classes.rmax_of[c] + skin + extra_range,
                   classes.members[c]);
-    bin(grids, classes, p);
+    bin(grids, classes, p, sc.bins);
     candidates_tested = 0;
-    search(p, domain, grids, classes, skin + extra_range, shift, excluded, new_row_start, new_partner,
-           new_image, candidates_tested);
+    search(p, domain, grids, classes, skin + extra_range, shift, excluded, row_start, partner, image,
+           candidates_tested);
   }
-  // Drop the slack of push_back's growth (the first build has no old size to
-  // reserve from) before the history arrays are allocated: the grids are
-  // gone by now, so this copy does not raise the peak.
-  const size_t np = new_partner.size();
-  if (new_partner.capacity() > np + np / 8 + 64) {
-    new_partner.shrink_to_fit();
-    new_image.shrink_to_fit();
+  // Drop a slack grown far past the list (spheres discharged, or the first
+  // build with no old size to reserve from).
+  const size_t np = partner.size();
+  if (partner.capacity() > 2 * np + 1024) {
+    partner.shrink_to_fit();
+    image.shrink_to_fit();
+    touching.clear();
+    touching.shrink_to_fit();
+    shear.clear();
+    shear.shrink_to_fit();
+    vn_prev.clear();
+    vn_prev.shrink_to_fit();
+    roll.clear();
+    roll.shrink_to_fit();
+    twist.clear();
+    twist.shrink_to_fit();
   }
-  restore_history(live, new_row_start, new_partner);
-  row_start.swap(new_row_start);
-  partner.swap(new_partner);
-  image.swap(new_image);
+  restore_history(sc.live);
 }
 
-void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t>& rows,
-                                    const std::vector<uint32_t>& partners) {
+void NeighbourList::restore_history(const Live& live) {
   // Give every saved contact's history to the same pair in the new list.
-  const size_t n = rows.size() - 1, np = partners.size();
+  const size_t n = row_start.size() - 1, np = partner.size();
+  // Grown with the partners' slack, so that a list that breathes by a few
+  // pairs from build to build keeps its arrays.
+  const size_t room = partner.capacity();
+  touching.reserve(room);
+  shear.reserve(room);
+  if (history.normal_velocity) vn_prev.reserve(room);
+  if (history.rolling) roll.reserve(room);
+  if (history.twisting) twist.reserve(room);
   touching.assign(np, 0);
   shear.assign(np, Vec3{});
   vn_prev.assign(history.normal_velocity ? np : 0, 0.0);
@@ -392,8 +446,8 @@ void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t
   size_t c = 0;
   for (size_t i = 0; i < n && c < live.pair.size(); ++i) {
     for (; c < live.pair.size() && live.pair[c].i == i; ++c) {
-      for (uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
-        if (partners[k] != live.pair[c].j) continue;
+      for (uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+        if (partner[k] != live.pair[c].j) continue;
         touching[k] = 1;
         shear[k] = live.shear[c];
         if (history.normal_velocity) vn_prev[k] = live.vn_prev[c];
@@ -405,15 +459,19 @@ void NeighbourList::restore_history(const Live& live, const std::vector<uint32_t
   }
 }
 
-NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,
-                                                      const std::vector<uint32_t>& old_of_new) const {
-  Live live;
-  if (old_n == 0 || touching.empty()) return live;
-  std::vector<uint32_t> new_of_old(old_n, kInvalid);
+void NeighbourList::save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new,
+                                       Live& sorted) const {
+  sorted.clear();
+  if (old_n == 0 || touching.empty()) return;
+  Scratch& sc = *scratch_.p;
+  std::vector<uint32_t>& new_of_old = sc.new_of_old;
+  new_of_old.assign(old_n, kInvalid);
   for (size_t i = 0; i < n; ++i) {
     const uint32_t o = old_of_new.empty() ? static_cast<uint32_t>(i) : old_of_new[i];
     if (o != kInvalid && o < old_n) new_of_old[o] = static_cast<uint32_t>(i);
   }
+  Live& live = sc.sorted;  // in old order first
+  live.clear();
   for (size_t oi = 0; oi < old_n; ++oi) {
     const uint32_t ni = new_of_old[oi];
     if (ni == kInvalid) continue;
@@ -428,14 +486,13 @@ NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,
       if (history.twisting) live.twist.push_back(twist[k]);
     }
   }
-  // by new owner, for the merge with the new rows
-  std::vector<uint32_t> order(live.pair.size());
+  // by new owner, for the merge with the new rows (already so when the
+  // spheres kept their order)
+  std::vector<uint32_t>& order = sc.order;
+  order.resize(live.pair.size());
   for (uint32_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return live.pair[a].i < live.pair[b].i; });
-  Live sorted;
-  sorted.pair.reserve(order.size());
-  sorted.shear.reserve(order.size());
   for (uint32_t k : order) {
     sorted.pair.push_back(live.pair[k]);
     sorted.shear.push_back(live.shear[k]);
@@ -443,18 +500,6 @@ NeighbourList::Live NeighbourList::save_live_contacts(size_t n, size_t old_n,
     if (history.rolling) sorted.roll.push_back(live.roll[k]);
     if (history.twisting) sorted.twist.push_back(live.twist[k]);
   }
-  return sorted;
-}
-
-void NeighbourList::release() {
-  std::vector<uint32_t>().swap(row_start);
-  std::vector<uint32_t>().swap(partner);
-  std::vector<uint8_t>().swap(image);
-  std::vector<uint8_t>().swap(touching);
-  std::vector<Vec3>().swap(shear);
-  std::vector<double>().swap(vn_prev);
-  std::vector<Vec3>().swap(roll);
-  std::vector<double>().swap(twist);
 }
 
 std::vector<PairRef> brute_force_pairs(const Particles& p, const Domain& domain, double range) {

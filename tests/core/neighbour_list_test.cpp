@@ -419,6 +419,33 @@ TEST(NeighbourList, FarApartClustersMatchBruteForceAtTheCostOfTheClusters) {
             2.7 * static_cast<double>(alone.candidates_tested));
 }
 
+// A rebuild works in the buffers of the last one: the list's arrays and the
+// history's keep their place when the spheres keep their number (so a
+// flowing run that rebuilds every few steps does not allocate), and the
+// list is the same as a fresh one's.
+TEST(NeighbourList, RebuildReusesItsBuffers) {
+  const double edge = box_edge({1.5, 800});
+  Particles p = random_set(800, 1.0, 1.5, {0, 0, 0}, {edge, edge, edge}, 21);
+  NeighbourList nl;
+  nl.skin = 0.3;
+  nl.build(p, Domain{}, {});
+  nl.build(p, Domain{}, {});  // the first build reserved from nothing
+  const uint32_t* partner = nl.partner.data();
+  const uint8_t* touching = nl.touching.data();
+  const Vec3* shear = nl.shear.data();
+  for (size_t i = 0; i < p.size(); ++i) p.x[i] += Vec3{0.01, -0.02, 0.015} * static_cast<double>(i % 7);
+  nl.build(p, Domain{}, {});
+  EXPECT_EQ(nl.partner.data(), partner);
+  EXPECT_EQ(nl.touching.data(), touching);
+  EXPECT_EQ(nl.shear.data(), shear);
+  NeighbourList fresh;
+  fresh.skin = 0.3;
+  fresh.build(p, Domain{}, {});
+  EXPECT_EQ(nl.row_start, fresh.row_start);
+  EXPECT_EQ(nl.partner, fresh.partner);
+  EXPECT_EQ(nl.image, fresh.image);
+}
+
 // A run of the list through what a hopper does to it: fast spheres that
 // leave the rest, spheres removed (the sink) and spheres added (a source),
 // a rebuild after each; the list equals the reference every time, and the

@@ -17,6 +17,7 @@
 // History is keyed by the pair of ids: after a rebuild (and a reordering of
 // the spheres) each new pair takes the history of the same pair in the old list.
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -93,12 +94,29 @@ class NeighbourList {
     std::vector<Pair> pair;
     std::vector<Vec3> shear, roll;
     std::vector<double> twist, vn_prev;
+    void clear();
   };
-  Live save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new) const;
+  // Fills `live` (its buffers reused).
+  void save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new, Live& live) const;
   // The history arrays of the new rows, with the live contacts' springs.
-  void restore_history(const Live& live, const std::vector<uint32_t>& rows,
-                       const std::vector<uint32_t>& partners);
-  void release();
+  void restore_history(const Live& live);
+
+  // What a build works in (the grids, the bins, the saved contacts; in
+  // neighbour_list.cpp), kept from one build to the next so that a rebuild
+  // allocates nothing once its buffers have grown: a discharge or a fast
+  // flow rebuilds every few steps. Not part of the list's state: a copy
+  // starts without.
+  struct Scratch;
+  struct ScratchPtr {
+    std::unique_ptr<Scratch> p;
+    ScratchPtr() noexcept;
+    ScratchPtr(const ScratchPtr&) noexcept;
+    ScratchPtr& operator=(const ScratchPtr&) noexcept;
+    ScratchPtr(ScratchPtr&&) noexcept;
+    ScratchPtr& operator=(ScratchPtr&&) noexcept;
+    ~ScratchPtr();
+  };
+  ScratchPtr scratch_;
 };
 
 // Reference O(n^2) search: every owned pair within r_i + r_j + range, with
