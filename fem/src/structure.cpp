@@ -160,6 +160,20 @@ Structure::Structure(Model model, Loading loading, double tssfac)
                       " belongs to a rigid part; use *BOUNDARY_PRESCRIBED_MOTION_RIGID");
     }
   }
+  // A body held in all six components and driven by no prescribed motion
+  // never moves (a hopper's or a chute's wall): its step is skipped, and
+  // its nodes, at rest, do no work.
+  body_anchored_.assign(bodies_.size(), 0);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    bool prescribed = false;
+    for (const PrescribedMotion& pm : model_.motions)
+      prescribed = prescribed || pm.rigid_part == body_part_[b];
+    body_anchored_[b] = body_fixed_t_[b] == 7u && body_fixed_r_[b] == 7u && !prescribed;
+  }
+  moving_nodes_.clear();
+  for (size_t i = 0; i < n; ++i)
+    if (body_of_node_[i] < 0 || !body_anchored_[static_cast<size_t>(body_of_node_[i])])
+      moving_nodes_.push_back(static_cast<uint32_t>(i));
   // What a contact force on a node of a free rigid body moves: at most
   // 1/M + d^2 / I_min (d its distance from the centre), each term only where
   // the body may translate or turn (constraints and prescribed motions hold
@@ -237,8 +251,7 @@ std::vector<RigidResultant> Structure::rigid_resultants() const {
 
 void Structure::add_half_step_work() {
   double p_int = 0.0, p_ext = 0.0;
-  const size_t n = x_.size();
-  for (size_t i = 0; i < n; ++i) {
+  for (const uint32_t i : moving_nodes_) {
     p_int += dot(fint_[i], v_[i]) + dot(mint_[i], w_[i]);
     p_ext += dot(fext_[i], v_[i]) + dot(mext_[i], w_[i]);
   }
@@ -322,6 +335,7 @@ Status Structure::step() {
   // Rigid bodies: kick with the resultant of their nodes' forces and gravity,
   // hold constrained and prescribed components, drift.
   for (size_t b = 0; b < bodies_.size(); ++b) {
+    if (body_anchored_[b]) continue;
     RigidBody& body = bodies_[b];
     Vec3 force, moment;
     body_resultant(b, force, moment);

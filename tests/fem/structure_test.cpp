@@ -188,5 +188,52 @@ TEST(Structure, BadModelsThrowNamingWhatIsWrong) {
   }
 }
 
+// A rigid part held in all six components (CMO = 1, CON1 = CON2 = 7: a
+// hopper's wall) never moves and does no work, whatever pushes on it, and
+// its resultant still reports the push; the same part with a prescribed
+// motion on top moves.
+TEST(Structure, AnAnchoredRigidPartStaysPutAndReportsItsLoad) {
+  for (const bool driven : {false, true}) {
+    fem::Model m;
+    fem::Material mat = test::rigid(1, 7850.0);
+    mat.cmo = 1;
+    mat.con1 = 7;
+    mat.con2 = 7;
+    const int32_t mi = m.add_material(mat);
+    const int32_t part = m.add_part(test::part(1, mi, Formulation::BelytschkoTsay));
+    test::add_plate(m, part, 1.0, 1.0, 3, 3, 1e-3);
+    m.point_loads.push_back({0, 3, -1, -25.0});  // a push on one corner
+    Loading loading;
+    if (driven) {
+      loading.curves.push_back(test::curve(1, {0.0, 1.0}, {2.0, 2.0}));
+      fem::PrescribedMotion up;
+      up.rigid_part = part;
+      up.dof = 3;
+      up.vad = 0;
+      up.curve = 0;
+      m.motions.push_back(up);
+    }
+    Structure s(std::move(m), loading, 0.9);
+    s.set_time_step(1e-4);  // rigid only: no stable step of its own
+    const std::vector<Vec3> x0 = s.positions();
+    for (int k = 0; k < 50; ++k) ASSERT_EQ(s.step(), Status::Ok);
+    const double rise = s.positions()[5].z - x0[5].z;
+    if (driven) {
+      EXPECT_NEAR(rise, 2.0 * s.time(), 1e-9 + 1e-9 * s.time());
+      continue;
+    }
+    for (size_t i = 0; i < x0.size(); ++i) {
+      EXPECT_EQ(norm2(s.positions()[i] - x0[i]), 0.0) << "node " << i;
+      EXPECT_EQ(norm2(s.velocities()[i]), 0.0) << "node " << i;
+    }
+    const fem::FemEnergies e = s.energies();
+    EXPECT_EQ(e.kinetic, 0.0);
+    EXPECT_EQ(e.external, 0.0);
+    const std::vector<fem::RigidResultant> r = s.rigid_resultants();
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_DOUBLE_EQ(r[0].force.z, -25.0);
+  }
+}
+
 }  // namespace
 }  // namespace demfem

@@ -227,6 +227,8 @@ class Structure {
   std::vector<uint32_t> body_start_, body_nodes_;  // CSR: the nodes of each body
   std::vector<unsigned> body_fixed_t_, body_fixed_r_;  // [bodies] CON1/CON2 masks
   std::vector<uint8_t> body_driven_;                   // [bodies] constrained or prescribed
+  std::vector<uint8_t> body_anchored_;  // [bodies] held in all six components, no prescribed motion
+  std::vector<uint32_t> moving_nodes_;  // the nodes not of an anchored body, ascending
   std::vector<Vec3> x_, v_, w_;
   std::vector<Vec3> fint_, mint_, fext_, mext_;
   std::vector<double> mass_, inv_mass_, rot_inertia_, inv_rot_inertia_;
