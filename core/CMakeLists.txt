@@ -6,6 +6,7 @@ add_library(demfem_core
   src/neighbour_list.cpp
   src/wall_contacts.cpp
   src/forces.cpp
+  src/hertz_batch.cpp
   src/time_step.cpp
   src/overlaps.cpp
   src/simulation.cpp
@@ -21,3 +22,7 @@ target_include_directories(demfem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(demfem_core PUBLIC demfem::base)
 demfem_warnings(demfem_core)
 demfem_native(demfem_core)
+# The library never reads errno: without it a square root is one
+# instruction, free to be computed ahead of a test that may discard it (the
+# batched kernels' Coulomb limit) and to be vectorised. Same results.
+target_compile_options(demfem_core PRIVATE -fno-math-errno)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "pair_kernels.hpp"
+
 namespace demfem {
 
 ContactParameters ContactParameters::from(const Model& model) {
@@ -313,6 +315,12 @@ ForceStats pair_kernel_of(const ContactParameters& cp, Particles& p, NeighbourLi
 
 ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
                        Vec3* record) {
+  if (hertz_batch_applies(cp, nl)) return hertz_batch_forces(cp, p, nl, dt, energy, record);
+  return general_pair_forces(cp, p, nl, dt, energy, record);
+}
+
+ForceStats general_pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt,
+                               bool energy, Vec3* record) {
   const bool single = cp.parts == 1;
   if (cp.law == NormalLaw::Hertz)
     return single ? pair_kernel_of<NormalLaw::Hertz, true>(cp, p, nl, dt, energy, record)

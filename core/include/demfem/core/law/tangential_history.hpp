@@ -30,12 +30,13 @@ inline Vec3 tangential_force(Vec3& xi, const Vec3& n, const Vec3& vt, double kt,
   xi -= dot(xi, n) * n;
   const double spring2 = kt * kt * norm2(xi);
   const double limit = mu * std::fabs(fn);
-  if (spring2 > limit * limit) {
-    const double ratio = limit / std::sqrt(spring2);
-    xi *= ratio;
-    return -kt * xi;
-  }
-  return -kt * xi - gt * vt;
+  // One path for sliding and sticking (a stuck spring is scaled by exactly
+  // 1; a sliding one loses its dashpot), with fewer branches to guess in a
+  // flowing packing, where the two alternate from contact to contact.
+  const bool slide = spring2 > limit * limit;
+  const double ratio = slide ? limit / std::sqrt(spring2) : 1.0;
+  xi *= ratio;
+  return -kt * xi - (slide ? 0.0 : gt) * vt;
 }
 
 }  // namespace demfem::law

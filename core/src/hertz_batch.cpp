@@ -1,0 +1,247 @@
+// The sphere-sphere kernel of the common flowing case: Hertz-Mindlin with
+// history, sliding friction or none, no rolling, twisting or cohesion (a
+// hopper, a silo, a chute, a triaxial specimen). The general kernel of
+// forces.cpp follows one contact from its partner's position to its force
+// before the next: a chain of two square roots, a division and a third
+// root that the processor waits out contact by contact. Here the list is
+// scanned first for the pairs in contact, gathered into a batch, and the
+// batch goes through the law stage by stage (geometry, normal, tangential,
+// forces) in loops whose iterations do not depend on each other, so the
+// roots and divisions of many contacts are in flight at once. The forces
+// are then added in the list's order, as the general kernel adds them: the
+// same pairs, the same law, the same sums.
+//
+// Nothing is allocated: the batch lives on the stack.
+#include <algorithm>
+#include <cmath>
+
+#include "demfem/core/forces.hpp"
+#include "pair_kernels.hpp"
+
+namespace demfem {
+namespace {
+
+constexpr int kBatch = 64;
+
+// One batch of contacts, structure of arrays [kBatch].
+struct Batch {
+  int size = 0;
+  uint32_t k[kBatch];  // list slot
+  uint32_t i[kBatch], j[kBatch];
+  double dx[kBatch], dy[kBatch], dz[kBatch];  // x_i - x_j (the image's)
+  double r2[kBatch];
+  // geometry
+  double nx[kBatch], ny[kBatch], nz[kBatch];
+  double overlap[kBatch], m_eff[kBatch], r_eff[kBatch], vn[kBatch];
+  // law
+  double fn[kBatch], kt[kBatch], gt[kBatch], kn[kBatch];
+};
+
+template <bool Single, bool Record, bool Tangential>
+struct HertzBatch {
+  const ContactParameters& cp;
+  Particles& p;
+  NeighbourList& nl;
+  double dt;
+  bool want_energy;
+  Vec3* __restrict record;
+  ForceStats st;
+  Batch b;
+  // The owner whose force sum is open (the general kernel adds an owner's
+  // forces up in its row and puts them on it at the row's end).
+  uint32_t open = 0;
+  Vec3 fi{}, ti{};
+
+  const ContactModel& model(uint32_t i, uint32_t j) const {
+    return Single ? cp.pair[0]
+                  : cp.pair[static_cast<size_t>(p.part[i]) * static_cast<size_t>(cp.parts) + p.part[j]];
+  }
+
+  void close_owner(uint32_t next) {
+    p.f[open] += fi;
+    p.t[open] += ti;
+    fi = ti = {};
+    open = next;
+  }
+
+  void run() {
+    const size_t n = p.size();
+    if (n == 0) return;
+    const Vec3* __restrict x = p.x.data();
+    const double* __restrict rad = p.radius.data();
+    const uint32_t* __restrict row = nl.row_start.data();
+    const uint32_t* __restrict partner = nl.partner.data();
+    const uint8_t* __restrict image = nl.image.data();
+    uint8_t* __restrict touching = nl.touching.data();
+    Vec3* __restrict shear = nl.shear.data();
+    const Vec3* shift = nl.shift;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = rad[i];
+      for (uint32_t k = row[i]; k < row[i + 1]; ++k) {
+        const uint32_t j = partner[k];
+        const Vec3 d = xi - (x[j] + shift[image[k]]);
+        const double r2 = norm2(d);
+        const double rsum = ri + rad[j];
+        // Without a branch on it: whether a pair of a flowing packing
+        // touches is a coin toss the processor would guess wrong every
+        // other time. Each pair takes the next place in the batch; only a
+        // touching one keeps it.
+        const bool hit = r2 < rsum * rsum;
+        // Separated: the contact's history is forgotten (rare: a branch
+        // that guesses right).
+        if (touching[k] & !hit) {
+          touching[k] = 0;
+          shear[k] = {};
+        }
+        if constexpr (Record) record[k] = {};  // a contact's force replaces it (apply)
+        const int q = b.size;
+        b.k[q] = k;
+        b.i[q] = static_cast<uint32_t>(i);
+        b.j[q] = j;
+        b.dx[q] = d.x;
+        b.dy[q] = d.y;
+        b.dz[q] = d.z;
+        b.r2[q] = r2;
+        b.size += hit;
+        if (b.size == kBatch) flush();
+      }
+    }
+    flush();
+    close_owner(0);
+  }
+
+  void flush() {
+    const int m = b.size;
+    if (m == 0) return;
+    geometry(m);
+    normal(m);
+    if constexpr (Tangential) tangential(m);
+    apply(m);
+    b.size = 0;
+  }
+
+  // n, the overlap, m* and R*, vn: one division for 1/dist, m* and R*.
+  void geometry(int m) {
+    const double* __restrict rad = p.radius.data();
+    const double* __restrict im = p.inv_mass.data();
+    const Vec3* __restrict v = p.v.data();
+    for (int q = 0; q < m; ++q) {
+      const uint32_t i = b.i[q], j = b.j[q];
+      const double ri = rad[i], rj = rad[j], rsum = ri + rj;
+      const double dist = std::max(std::sqrt(b.r2[q]), 1e-12 * rsum);
+      const double im_sum = im[i] + im[j];
+      const double inv = 1.0 / (dist * im_sum * rsum);
+      const double s = im_sum * rsum * inv;
+      const Vec3 nrm = s * Vec3{b.dx[q], b.dy[q], b.dz[q]};
+      b.nx[q] = nrm.x;
+      b.ny[q] = nrm.y;
+      b.nz[q] = nrm.z;
+      const double overlap = rsum - dist;
+      b.overlap[q] = overlap;
+      st.deep = std::max(st.deep, overlap - kDeepOverlap * std::min(ri, rj));
+      b.m_eff[q] = dist * rsum * inv;
+      b.r_eff[q] = ri * rj * dist * im_sum * inv;
+      b.vn[q] = dot(v[i] - v[j], nrm);
+    }
+  }
+
+  // Hertz's spring and dashpot (law::hertz_contact): Fn = kn d - gn vn.
+  void normal(int m) {
+    for (int q = 0; q < m; ++q) {
+      const law::HertzConstants& h = model(b.i[q], b.j[q]).hertz;
+      const double sqrt_rd = std::sqrt(b.r_eff[q] * b.overlap[q]);
+      const law::SpringDashpots sd = law::hertz_contact(h, sqrt_rd, b.m_eff[q]);
+      b.fn[q] = sd.kn * b.overlap[q] - sd.gn * b.vn[q];
+      b.kn[q] = sd.kn;
+      b.kt[q] = sd.kt;
+      b.gt[q] = sd.gt;
+    }
+  }
+
+  // The spring with history and Coulomb's limit (law::tangential_force) on
+  // the slip at the contact point, levers r - d/2.
+  void tangential(int m) {
+    const double* __restrict rad = p.radius.data();
+    const Vec3* __restrict v = p.v.data();
+    const Vec3* __restrict w = p.w.data();
+    Vec3* __restrict shear = nl.shear.data();
+    for (int q = 0; q < m; ++q) {
+      const uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
+      const Vec3 nrm{b.nx[q], b.ny[q], b.nz[q]};
+      const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
+      const Vec3 vr = v[i] - v[j];
+      const Vec3 vt = vr - b.vn[q] * nrm - cross(lever_i * w[i] + lever_j * w[j], nrm);
+      const Vec3 ft = law::tangential_force(shear[k], nrm, vt, b.kt[q], b.gt[q], model(i, j).mu, b.fn[q], dt);
+      // kept in the geometry's arrays, done with: the force and the arm
+      b.dx[q] = ft.x;
+      b.dy[q] = ft.y;
+      b.dz[q] = ft.z;
+    }
+  }
+
+  // The forces and torques, in the list's order.
+  void apply(int m) {
+    const double* __restrict rad = p.radius.data();
+    Vec3* __restrict f = p.f.data();
+    Vec3* __restrict t = p.t.data();
+    uint8_t* __restrict touching = nl.touching.data();
+    const Vec3* __restrict shear = nl.shear.data();
+    for (int q = 0; q < m; ++q) {
+      const uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
+      if (i != open) close_owner(i);
+      const Vec3 nrm{b.nx[q], b.ny[q], b.nz[q]};
+      touching[k] = 1;
+      ++st.contacts;
+      Vec3 force = b.fn[q] * nrm;
+      if constexpr (Tangential) {
+        const Vec3 ft{b.dx[q], b.dy[q], b.dz[q]};
+        force += ft;
+        const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
+        const Vec3 arm = cross(nrm, ft);  // torque per unit lever, with a minus sign
+        ti -= lever_i * arm;
+        t[j] -= lever_j * arm;
+        if (want_energy) st.elastic_energy += 0.5 * b.kt[q] * norm2(shear[k]);
+      }
+      fi += force;
+      f[j] -= force;
+      if constexpr (Record) record[k] = force;
+      if (want_energy) st.elastic_energy += law::HertzNormal{b.kn[q], 0.0}.energy(b.overlap[q]);
+    }
+  }
+};
+
+template <bool Single, bool Record, bool Tangential>
+ForceStats run_batch(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
+                     Vec3* record) {
+  HertzBatch<Single, Record, Tangential> k{cp, p, nl, dt, energy, record, {}, {}};
+  k.run();
+  return k.st;
+}
+
+template <bool Single, bool Record>
+ForceStats by_tangential(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
+                         Vec3* record) {
+  return cp.options.tangential ? run_batch<Single, Record, true>(cp, p, nl, dt, energy, record)
+                               : run_batch<Single, Record, false>(cp, p, nl, dt, energy, record);
+}
+
+}  // namespace
+
+bool hertz_batch_applies(const ContactParameters& cp, const NeighbourList& nl) {
+  const ContactOptions& on = cp.options;
+  return cp.law == NormalLaw::Hertz && !on.rolling && !on.twisting && !on.capillary &&
+         nl.extra_range == 0.0 && !cp.pair.empty();
+}
+
+ForceStats hertz_batch_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt,
+                              bool energy, Vec3* record) {
+  const bool single = cp.parts == 1;
+  if (record)
+    return single ? by_tangential<true, true>(cp, p, nl, dt, energy, record)
+                  : by_tangential<false, true>(cp, p, nl, dt, energy, record);
+  return single ? by_tangential<true, false>(cp, p, nl, dt, energy, nullptr)
+                : by_tangential<false, false>(cp, p, nl, dt, energy, nullptr);
+}
+
+}  // namespace demfem
