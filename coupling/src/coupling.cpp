@@ -228,12 +228,12 @@ void DeSurfaceCoupling::remap_candidates(const Particles& p, const fem::Structur
     centre_[k] = p.x[coupled_[k]];
     radius_[k] = p.radius[coupled_[k]];
   }
-  query_fresh(fem);
+  query_fresh(fem, true);
 }
 
-void DeSurfaceCoupling::query_fresh(const fem::Structure& fem) {
+void DeSurfaceCoupling::query_fresh(const fem::Structure& fem, bool rows_changed) {
   if (fresh_.empty()) {
-    list_active();
+    if (rows_changed) list_active();
     return;
   }
   // The spheres of fresh_ against the segment boxes of the last search,
@@ -250,28 +250,51 @@ void DeSurfaceCoupling::query_fresh(const fem::Structure& fem) {
   broad_->query(fresh_centre_.data(), fresh_radius_.data(), fresh_.size(), margin_ + moved_nodes_,
                 fresh_cand_);
   const std::vector<Vec3>& x = fem.positions();
-  // Merge: rebuild the rows with the fresh spheres' pruned candidates in place.
+  // The fresh spheres' pruned candidates, staged.
+  staged_.start.assign(fresh_.size() + 1, 0);
+  staged_.segment.clear();
+  staged_clear_.clear();
+  bool same_rows = true;
+  for (size_t f = 0; f < fresh_.size(); ++f) {
+    const uint32_t k = fresh_[f];
+    staged_.start[f] = static_cast<uint32_t>(staged_.segment.size());
+    for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q) {
+      const uint32_t sg = fresh_cand_.segment[q];
+      if (const double g = gap(k, sg, x); g < margin_) {
+        staged_.segment.push_back(sg);
+        staged_clear_.push_back(moved_everywhere_ + seg_moved_[sg] + g);
+      }
+    }
+    const uint32_t n_new = static_cast<uint32_t>(staged_.segment.size()) - staged_.start[f];
+    same_rows = same_rows && n_new == cand_.start[k + 1] - cand_.start[k] &&
+                std::equal(staged_.segment.begin() + staged_.start[f], staged_.segment.end(),
+                           cand_.segment.begin() + cand_.start[k]);
+  }
+  staged_.start[fresh_.size()] = static_cast<uint32_t>(staged_.segment.size());
+  if (same_rows) {
+    // The usual case (a sphere falling clear of the surface, one sliding
+    // along it): the same candidates with new clearances, in place.
+    for (size_t f = 0; f < fresh_.size(); ++f)
+      std::copy(staged_clear_.begin() + staged_.start[f], staged_clear_.begin() + staged_.start[f + 1],
+                cand_clear_.begin() + cand_.start[fresh_[f]]);
+    if (rows_changed) list_active();
+    return;
+  }
+  // Merge: rebuild the rows with the fresh spheres' staged rows in place.
   remapped_.start.assign(coupled_.size() + 1, 0);
   remapped_.segment.clear();
   remapped_clear_.clear();
   size_t f = 0;
   for (size_t k = 0; k < coupled_.size(); ++k) {
     remapped_.start[k] = static_cast<uint32_t>(remapped_.segment.size());
-    if (f < fresh_.size() && fresh_[f] == k) {
-      for (uint32_t q = fresh_cand_.start[f]; q < fresh_cand_.start[f + 1]; ++q) {
-        const uint32_t sg = fresh_cand_.segment[q];
-        if (const double g = gap(k, sg, x); g < margin_) {
-          remapped_.segment.push_back(sg);
-          remapped_clear_.push_back(moved_everywhere_ + seg_moved_[sg] + g);
-        }
-      }
-      ++f;
-    } else {
-      remapped_.segment.insert(remapped_.segment.end(), cand_.segment.begin() + cand_.start[k],
-                               cand_.segment.begin() + cand_.start[k + 1]);
-      remapped_clear_.insert(remapped_clear_.end(), cand_clear_.begin() + cand_.start[k],
-                             cand_clear_.begin() + cand_.start[k + 1]);
-    }
+    const bool fresh = f < fresh_.size() && fresh_[f] == k;
+    const Candidates& from = fresh ? staged_ : cand_;
+    const std::vector<double>& clear = fresh ? staged_clear_ : cand_clear_;
+    const size_t row = fresh ? f++ : k;
+    remapped_.segment.insert(remapped_.segment.end(), from.segment.begin() + from.start[row],
+                             from.segment.begin() + from.start[row + 1]);
+    remapped_clear_.insert(remapped_clear_.end(), clear.begin() + from.start[row],
+                           clear.begin() + from.start[row + 1]);
   }
   remapped_.start[coupled_.size()] = static_cast<uint32_t>(remapped_.segment.size());
   std::swap(cand_, remapped_);
@@ -289,7 +312,7 @@ void DeSurfaceCoupling::requery_moved(const Particles& p, const fem::Structure& 
     centre_[k] = p.x[coupled_[k]];
     radius_[k] = p.radius[coupled_[k]];
   }
-  query_fresh(fem);
+  query_fresh(fem, false);
   requeries_ += static_cast<int64_t>(fresh_.size());
 }
 

@@ -236,8 +236,9 @@ class DeSurfaceCoupling {
                         size_t old_size);
   // Looks up the spheres of fresh_ (centre_ and radius_ current) against
   // the last search's boxes and puts their pruned candidates in their rows;
-  // their displacement bounds start again. Lists the active spheres.
-  void query_fresh(const fem::Structure& fem);
+  // their displacement bounds start again. Lists the active spheres again
+  // when the rows changed here or before (`rows_changed`).
+  void query_fresh(const fem::Structure& fem, bool rows_changed);
   // Between searches: looks up again each sphere whose own bound passed
   // half the margin.
   void requery_moved(const Particles& p, const fem::Structure& fem);
@@ -321,6 +322,8 @@ class DeSurfaceCoupling {
   std::vector<uint32_t> scratch_seg_;
   std::vector<uint32_t> order_, accepted_;
   std::vector<uint32_t> old_coupled_, fresh_;  // scratch of remap_candidates and query_fresh
+  Candidates staged_;                          // scratch of query_fresh: the fresh spheres' pruned rows
+  std::vector<double> staged_clear_;
   std::vector<Vec3> fresh_centre_;
   std::vector<double> fresh_radius_;
   Candidates remapped_, fresh_cand_;
