@@ -35,6 +35,7 @@ struct Batch {
   double overlap[kBatch], m_eff[kBatch], r_eff[kBatch], vn[kBatch];
   // law
   double fn[kBatch], kt[kBatch], gt[kBatch], kn[kBatch];
+  double spring2[kBatch], limit[kBatch], scale[kBatch];  // Coulomb's limit
 };
 
 template <bool Single, bool Record, bool Tangential>
@@ -159,8 +160,10 @@ struct HertzBatch {
     }
   }
 
-  // The spring with history and Coulomb's limit (law::tangential_force) on
-  // the slip at the contact point, levers r - d/2.
+  // The spring with history and Coulomb's limit (law::tangential_force, its
+  // steps one loop each) on the slip at the contact point, levers r - d/2.
+  // Whether a contact slides changes from one to the next in a flow: the
+  // limit's root and quotient go in a loop of their own, without a branch.
   void tangential(int m) {
     const double* __restrict rad = p.radius.data();
     const Vec3* __restrict v = p.v.data();
@@ -172,8 +175,20 @@ struct HertzBatch {
       const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
       const Vec3 vr = v[i] - v[j];
       const Vec3 vt = vr - b.vn[q] * nrm - cross(lever_i * w[i] + lever_j * w[j], nrm);
-      const Vec3 ft = law::tangential_force(shear[k], nrm, vt, b.kt[q], b.gt[q], model(i, j).mu, b.fn[q], dt);
-      // kept in the geometry's arrays, done with: the force and the arm
+      law::advance_spring(shear[k], nrm, vt, dt);
+      b.spring2[q] = b.kt[q] * b.kt[q] * norm2(shear[k]);
+      b.limit[q] = model(i, j).mu * std::fabs(b.fn[q]);
+      // kept in the geometry's arrays, done with: the slip, then the force
+      b.dx[q] = vt.x;
+      b.dy[q] = vt.y;
+      b.dz[q] = vt.z;
+    }
+    for (int q = 0; q < m; ++q) b.scale[q] = law::coulomb_scale(b.spring2[q], b.limit[q]);
+    for (int q = 0; q < m; ++q) {
+      Vec3& xi = shear[b.k[q]];
+      xi *= b.scale[q];
+      const Vec3 ft = law::spring_force(xi, {b.dx[q], b.dy[q], b.dz[q]}, b.kt[q], b.gt[q],
+                                        law::slides(b.spring2[q], b.limit[q]));
       b.dx[q] = ft.x;
       b.dy[q] = ft.y;
       b.dz[q] = ft.z;

@@ -23,20 +23,33 @@ inline void rotate_into_plane(Vec3& spring, const Vec3& n) {
   if (after > 0.0) spring *= std::sqrt(before / after);
 }
 
+// The steps of the law, each a function of its own so that a batched kernel
+// can run them one loop at a time (core/src/hertz_batch.cpp) with the same
+// arithmetic as tangential_force below.
+// 1. The spring advanced by the slip and kept in the tangent plane.
+inline void advance_spring(Vec3& xi, const Vec3& n, const Vec3& vt, double dt) {
+  xi += dt * vt;
+  xi -= dot(xi, n) * n;
+}
+// 2. Whether the spring's force (squared: spring2 = kt^2 |xi|^2) passes
+// Coulomb's limit mu |Fn|, and the factor that brings it back (1: it sticks).
+inline bool slides(double spring2, double limit) { return spring2 > limit * limit; }
+inline double coulomb_scale(double spring2, double limit) {
+  return slides(spring2, limit) ? limit / std::sqrt(spring2) : 1.0;
+}
+// 3. The force of the scaled spring; a sliding contact has no dashpot.
+inline Vec3 spring_force(const Vec3& xi, const Vec3& vt, double kt, double gt, bool sliding) {
+  return -kt * xi - (sliding ? 0.0 : gt) * vt;
+}
+
 // Returns the tangential force on sphere i; updates the spring `xi`.
 inline Vec3 tangential_force(Vec3& xi, const Vec3& n, const Vec3& vt, double kt, double gt, double mu,
                              double fn, double dt) {
-  xi += dt * vt;
-  xi -= dot(xi, n) * n;
+  advance_spring(xi, n, vt, dt);
   const double spring2 = kt * kt * norm2(xi);
   const double limit = mu * std::fabs(fn);
-  // One path for sliding and sticking (a stuck spring is scaled by exactly
-  // 1; a sliding one loses its dashpot), with fewer branches to guess in a
-  // flowing packing, where the two alternate from contact to contact.
-  const bool slide = spring2 > limit * limit;
-  const double ratio = slide ? limit / std::sqrt(spring2) : 1.0;
-  xi *= ratio;
-  return -kt * xi - (slide ? 0.0 : gt) * vt;
+  xi *= coulomb_scale(spring2, limit);  // a stuck spring is scaled by exactly 1
+  return spring_force(xi, vt, kt, gt, slides(spring2, limit));
 }
 
 }  // namespace demfem::law
