@@ -13,6 +13,10 @@ namespace {
 constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 constexpr int kMaxClasses = 8;
 constexpr double kDenseCellsPerSphere = 16.0;
+// Per-sphere skins (adaptive_skin): on when the fastest sphere outruns the
+// 90th percentile by this much; a half skin grows to at most this many h0.
+constexpr double kAdaptiveSkinRatio = 2.0;
+constexpr double kMaxSkinGrowth = 4.0;
 
 // One grid of the cell list: spheres of one size class binned by cell, the
 // cell the class's interaction range. Dense (every cell of the spheres'
@@ -31,7 +35,7 @@ struct Grid {
   // copies of what the search reads, in cell order, so that scanning a
   // cell reads contiguous memory
   struct Packed {
-    double x, y, z, r;
+    double x, y, z, r, h;  // h: the sphere's half skin
   };
   std::vector<Packed> packed;  // [members]
   std::vector<int64_t> ids;    // [members]
@@ -175,7 +179,8 @@ struct Bins {
   std::vector<uint32_t> cursor[kMaxClasses];                       // dense: next free place in each cell
 };
 
-void bin(Grid* grids, const Classes& c, const Particles& p, Bins& bins) {
+void bin(Grid* grids, const Classes& c, const Particles& p, const std::vector<double>& half_skin,
+         Bins& bins) {
   const size_t n = p.size();
   std::vector<uint32_t>& cell_of = bins.cell_of;
   cell_of.resize(n);
@@ -241,22 +246,23 @@ void bin(Grid* grids, const Classes& c, const Particles& p, Bins& bins) {
     g.ids.resize(g.items.size());
     for (size_t q = 0; q < g.items.size(); ++q) {
       const uint32_t j = g.items[q];
-      g.packed[q] = {p.x[j].x, p.x[j].y, p.x[j].z, p.radius[j]};
+      g.packed[q] = {p.x[j].x, p.x[j].y, p.x[j].z, p.radius[j], half_skin[j]};
       g.ids[q] = p.id[j];
     }
   }
 }
 
-// The rows: for each sphere, the partners it owns within r_i + r_j + reach,
+// The rows: for each sphere, the partners it owns within r_i + r_j + h_i + h_j
+// (+ extra),
 // from the 27 cells around it in the grids of its own and larger classes.
-void search(const Particles& p, const Domain& domain, const Grid* grids, const Classes& c, double reach,
-            const Vec3* shift, const std::vector<std::pair<int64_t, int64_t>>* excluded,
-            std::vector<uint32_t>& row_start, std::vector<uint32_t>& partner, std::vector<uint8_t>& image,
-            int64_t& tested) {
+void search(const Particles& p, const std::vector<double>& half_skin, const Domain& domain, const Grid* grids,
+            const Classes& c, double extra, const Vec3* shift,
+            const std::vector<std::pair<int64_t, int64_t>>* excluded, std::vector<uint32_t>& row_start,
+            std::vector<uint32_t>& partner, std::vector<uint8_t>& image, int64_t& tested) {
   const size_t n = p.size();
   for (size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
+    const double ri = p.radius[i], hi = half_skin[i];
     const int64_t idi = p.id[i];
     for (int b = c.of[i]; b < c.count; ++b) {
       if (c.members[b] == 0) continue;
@@ -307,7 +313,9 @@ void search(const Particles& p, const Domain& domain, const Grid* grids, const C
               const Grid::Packed& cand = packed[k];
               if (!owns(ri, idi, cand.r, ids[k])) continue;  // false for i itself
               const double ex = cand.x - q.x, ey = cand.y - q.y, ez = cand.z - q.z;
-              const double cut = ri + cand.r + reach;
+              // r_i + r_j + h_i + h_j (+ a bridge's reach): listed while
+              // neither has moved its own half skin
+              const double cut = ri + cand.r + ((hi + cand.h) + extra);
               if (ex * ex + ey * ey + ez * ez < cut * cut) {
                 if (excluded && std::binary_search(excluded->begin(), excluded->end(),
                                                    std::pair<int64_t, int64_t>(std::min(idi, ids[k]),
@@ -347,6 +355,7 @@ void search(const Particles& p, const Domain& domain, const Grid* grids, const C
 }  // namespace
 
 struct NeighbourList::Scratch {
+  std::vector<double> speed;
   Classes classes;
   Grid grids[kMaxClasses];
   Bins bins;
@@ -367,6 +376,51 @@ void NeighbourList::Live::clear() {
   roll.clear();
   twist.clear();
   vn_prev.clear();
+}
+
+double NeighbourList::choose_half_skins(const Particles& p, std::vector<double>& speed) {
+  const size_t n = p.size();
+  const double h0 = 0.5 * skin;
+  half_skin.assign(n, h0);
+  uniform_skin = true;
+  if (!adaptive_skin || n < 2 || !(h0 > 0.0)) return h0;
+  // The reference speed: the 90th percentile. A sphere faster than it gets
+  // a half skin as far as it goes at its speed in the time the reference
+  // sphere takes to cross h0 (so it asks for a rebuild no sooner than the
+  // bulk), up to kMaxSkinGrowth h0; the others keep h0.
+  speed.resize(n);
+  double fastest = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    speed[i] = norm(p.v[i]);
+    fastest = std::max(fastest, speed[i]);
+  }
+  std::vector<double>& sorted = half_skin;  // h is filled below
+  sorted.assign(speed.begin(), speed.end());
+  const size_t q = n - 1 - n / 10;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(q), sorted.end());
+  const double reference = sorted[q];
+  half_skin.assign(n, h0);
+  // Worth it only where a few spheres outrun the rest.
+  if (!(fastest > kAdaptiveSkinRatio * reference)) return h0;
+  uniform_skin = false;
+  double hmax = h0;
+  for (size_t i = 0; i < n; ++i) {
+    const double h = reference > 0.0  ? h0 * (speed[i] / reference)
+                     : speed[i] > 0.0 ? kMaxSkinGrowth * h0
+                                      : h0;
+    half_skin[i] = std::clamp(h, h0, kMaxSkinGrowth * h0);
+    hmax = std::max(hmax, half_skin[i]);
+  }
+  return hmax;
+}
+
+bool NeighbourList::outrun(const Particles& p, double grown) const {
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i) {
+    const double room = half_skin[i] - grown;
+    if (room <= 0.0 || norm2(p.x[i] - x_built[i]) > room * room) return true;
+  }
+  return false;
 }
 
 void NeighbourList::build(const Particles& p, const Domain& domain, const std::vector<uint32_t>& old_of_new) {
@@ -393,18 +447,22 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
   image.clear();
   partner.reserve(old_pairs + old_pairs / 8 + 16);
   image.reserve(old_pairs + old_pairs / 8 + 16);
+  const double hmax = choose_half_skins(p, sc.speed);
+  x_built.assign(p.x.begin(), p.x.end());
   if (n > 0) {
     Classes& classes = sc.classes;
     classify(p, classes);
-    // One grid per non-empty class, cell = the largest interaction range in it.
+    // One grid per non-empty class, cell = the largest interaction range in
+    // it (with the largest half skin of all: a fast small sphere reaches
+    // into the grids of larger ones).
     Grid* grids = sc.grids;
     for (int c = 0; c < classes.count; ++c)
       if (classes.members[c] > 0)
-        size_grid(grids[c], domain, classes.lo, classes.hi, 2.0 * classes.rmax_of[c] + skin + extra_range,
-                  classes.members[c]);
-    bin(grids, classes, p, sc.bins);
+        size_grid(grids[c], domain, classes.lo, classes.hi,
+                  2.0 * classes.rmax_of[c] + 2.0 * hmax + extra_range, classes.members[c]);
+    bin(grids, classes, p, half_skin, sc.bins);
     candidates_tested = 0;
-    search(p, domain, grids, classes, skin + extra_range, shift, excluded, row_start, partner, image,
+    search(p, half_skin, domain, grids, classes, extra_range, shift, excluded, row_start, partner, image,
            candidates_tested);
   }
   // Drop a slack grown far past the list (spheres discharged, or the first

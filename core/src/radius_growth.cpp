@@ -29,6 +29,7 @@ Status Simulation::grow_radii(double factor, const std::vector<PointContact>& su
   count_momentum();
   // A surface moved out by dr r_max: as far toward a partner as a drift.
   moved_bound_ += std::abs(dr) * r_max;
+  grown_since_build_ += std::abs(dr) * r_max;
   return Status::Ok;
 }
 

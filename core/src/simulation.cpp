@@ -53,6 +53,7 @@ Simulation::Simulation(Model model, Particles particles, Loading loading, TimeCo
   nl_.history.twisting = wc_.twisting = cp_.options.twisting;
   nl_.history.normal_velocity = cp_.law == NormalLaw::Linear;
   half_skin_ = 0.5 * nl_.skin;
+  nl_.adaptive_skin = true;
   rebuild(true);
   if (injectors_.empty()) {
     dt_ = stable_time_step(model_, cp_, p_, time_control_, loading_.body_acceleration(0.0));
@@ -209,8 +210,9 @@ void Simulation::rebuild(bool force_sort) {
   }
   bonds_.remap(p_);
   nl_.build(p_, d, old_of_new);
-  wc_.build(p_, model_.walls, nl_.skin, old_of_new, old_n);
+  wc_.build(p_, model_.walls, nl_.half_skin, old_of_new, old_n);
   moved_bound_ = 0.0;
+  grown_since_build_ = 0.0;
   // Anew at every build (spheres came or left): no drift of the sums.
   count_momentum();
 }
@@ -321,7 +323,11 @@ Status Simulation::step(bool energy, bool record) {
     }
   }
   // A bond that broke lets its pair into the list: the contact takes over.
-  if (moved_bound_ > half_skin_ || injected || bonds_.changed()) {
+  // The bound on every sphere's displacement passed the smallest half skin:
+  // a rebuild, unless the spheres have skins of their own (fast ones wider)
+  // and each is still within its own.
+  const bool outrun = moved_bound_ > half_skin_ && (nl_.uniform_skin || nl_.outrun(p_, grown_since_build_));
+  if (outrun || injected || bonds_.changed()) {
     try {
       rebuild(false);
     } catch (const Error& e) {

@@ -5,8 +5,9 @@
 
 namespace demfem {
 
-void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& walls, double reach,
-                         const std::vector<uint32_t>& old_of_new, size_t old_n) {
+void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& walls,
+                         const std::vector<double>& half_skin, const std::vector<uint32_t>& old_of_new,
+                         size_t old_n) {
   constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
   std::vector<uint32_t> new_sphere;
   std::vector<uint16_t> new_wall;
@@ -14,7 +15,7 @@ void WallContacts::build(const Particles& p, const std::vector<PlanarWall>& wall
     for (size_t w = 0; w < walls.size(); ++w)
       if ((walls[w].nodes.empty() ||
            std::binary_search(walls[w].nodes.begin(), walls[w].nodes.end(), p.id[i])) &&
-          dot(p.x[i] - walls[w].point, walls[w].normal) < p.radius[i] + reach) {
+          dot(p.x[i] - walls[w].point, walls[w].normal) < p.radius[i] + 2.0 * half_skin[i]) {
         new_sphere.push_back(static_cast<uint32_t>(i));
         new_wall.push_back(static_cast<uint16_t>(w));
       }

@@ -446,6 +446,65 @@ TEST(NeighbourList, RebuildReusesItsBuffers) {
   EXPECT_EQ(nl.image, fresh.image);
 }
 
+// Per-sphere skins (adaptive_skin): a slow packing and a few spheres ten
+// times faster. The fast ones get wider half skins (up to 4 skin / 2), the
+// slow keep skin / 2; the list is every owned pair within r_i + r_j + h_i +
+// h_j (a brute-force reference), across size classes; it holds while each
+// sphere moves less than its own h_i in any direction (every pair then in
+// contact is listed), and outrun() says so as soon as one passes it.
+TEST(NeighbourList, PerSphereSkinsListEveryPairTheirMotionCanClose) {
+  const double edge = box_edge({3.0, 900});
+  Particles p = random_set(900, 1.0, 3.0, {0, 0, 0}, {edge, edge, edge}, 31);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double speed = i % 30 == 0 ? 10.0 : 1.0;  // one in 30 outruns the rest
+    p.v[i] = speed * Vec3{u(rng), u(rng), u(rng)};
+  }
+  NeighbourList nl;
+  nl.skin = 0.3;
+  nl.adaptive_skin = true;
+  nl.build(p, Domain{}, {});
+  ASSERT_FALSE(nl.uniform_skin);
+  int wide = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GE(nl.half_skin[i], 0.15);
+    EXPECT_LE(nl.half_skin[i], 0.6 + 1e-15);
+    wide += nl.half_skin[i] > 0.15;
+  }
+  EXPECT_GE(wide, 30);   // the fast ones at least
+  EXPECT_LE(wide, 120);  // not the bulk (10 % of it at most, and the fast)
+  std::set<IdPair> want;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = 0; j < p.size(); ++j) {
+      if (i == j || !owns(p.radius[i], p.id[i], p.radius[j], p.id[j])) continue;
+      const double cut = p.radius[i] + p.radius[j] + nl.half_skin[i] + nl.half_skin[j];
+      if (norm(p.x[i] - p.x[j]) < cut) want.emplace(p.id[i], p.id[j]);
+    }
+  EXPECT_TRUE(as_set(list_pairs(nl, p)) == want);
+  // Each sphere moves 0.999 of its own half skin, in a random direction:
+  // every touching pair is listed.
+  Particles moved = p;
+  for (size_t i = 0; i < p.size(); ++i) {
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    dir *= 0.999 * nl.half_skin[i] / norm(dir);
+    moved.x[i] += dir;
+  }
+  EXPECT_FALSE(nl.outrun(moved, 0.0));
+  const std::set<IdPair> listed = as_set(list_pairs(nl, moved));
+  int touching = 0;
+  for (const PairRef& r : brute_force_pairs(moved, Domain{}, 0.0)) {
+    EXPECT_TRUE(listed.count({r.owner_id, r.partner_id})) << r.owner_id << "-" << r.partner_id;
+    ++touching;
+  }
+  EXPECT_GT(touching, 50);
+  // One sphere a little past its own: outrun; a growth of the radii counts.
+  moved.x[7] = p.x[7] + Vec3{1.001 * nl.half_skin[7], 0.0, 0.0};
+  EXPECT_TRUE(nl.outrun(moved, 0.0));
+  moved.x[7] = p.x[7];
+  EXPECT_TRUE(nl.outrun(moved, 0.2));
+}
+
 // A run of the list through what a hopper does to it: fast spheres that
 // leave the rest, spheres removed (the sink) and spheres added (a source),
 // a rebuild after each; the list equals the reference every time, and the

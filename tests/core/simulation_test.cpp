@@ -452,5 +452,36 @@ TEST(SimulationDegreesOfFreedom, FrictionlessSpheresKeepTheirSpin) {
   }
 }
 
+// One sphere flying at 10 m/s past a packing at rest (a sphere falling out
+// of a hopper beside its bulk): with a skin of its own, four times the
+// others', it asks for a rebuild a quarter as often as a shared skin would
+// have it (one per half skin of its flight), and still finds its partners.
+TEST(SimulationRebuilds, AFastSphereFarFromTheRestRebuildsByItsOwnSkin) {
+  const Model m = base_model();
+  Particles p;
+  int64_t id = 1;
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b) test::add_sphere(p, m, id++, kR, {3.0 * kR * a, 3.0 * kR * b, 0.0});
+  // flies along a row of the lattice, grazing each sphere of it (5 % of
+  // the radius deep) on its way
+  test::add_sphere(p, m, id, kR, {-0.01, 0.0, 1.95 * kR}, {10.0, 0.0, 0.0});
+  Simulation sim(m, p, {}, test::fixed_step(1e-6));
+  const int64_t before = sim.neighbours().builds;
+  const int steps = 4000;  // 40 mm of flight, across the lattice
+  int touching_steps = 0;
+  for (int k = 0; k < steps; ++k) {
+    ASSERT_EQ(sim.step(), Status::Ok);
+    touching_steps += sim.contacts() > 0;
+  }
+  // Each of the 8 grazes lasts 2 sqrt(4 - 1.95^2) r / v, some 90 steps: all
+  // found.
+  EXPECT_GT(touching_steps, 8 * 40);
+  const double half_skin = 0.5 * sim.neighbours().skin;
+  const double shared = 10.0 * 1e-6 * steps / half_skin;  // rebuilds with one skin for all
+  const double builds = static_cast<double>(sim.neighbours().builds - before);
+  EXPECT_LT(builds, 0.3 * shared);
+  EXPECT_GT(builds, 0.2 * shared);
+}
+
 }  // namespace
 }  // namespace demfem

@@ -12,6 +12,8 @@ namespace demfem {
 namespace {
 
 constexpr double kR = 1e-3, kReach = 2e-4;
+// Every sphere's half skin, kReach / 2: a wall is a candidate within r + kReach.
+std::vector<double> halves(const Particles& p) { return std::vector<double>(p.size(), 0.5 * kReach); }
 
 PlanarWall floor_wall() {
   PlanarWall w;
@@ -47,7 +49,7 @@ TEST(WallContacts, CandidatesWithinRadiusPlusReach) {
   const Model m = test::one_material(2500, 1e7, 0.3);
   const Particles p = spheres(m);
   WallContacts wc;
-  wc.build(p, {floor_wall()}, kReach, {}, 0);
+  wc.build(p, {floor_wall()}, halves(p), {}, 0);
   EXPECT_EQ(wc.size(), 3u);
   EXPECT_GE(find(wc, p, 0, 10), 0);
   EXPECT_GE(find(wc, p, 0, 11), 0);
@@ -61,7 +63,7 @@ TEST(WallContacts, TwoWallsAndAscendingSpheres) {
   const Model m = test::one_material(2500, 1e7, 0.3);
   const Particles p = spheres(m);
   WallContacts wc;
-  wc.build(p, {floor_wall(), side_wall()}, kReach, {}, 0);
+  wc.build(p, {floor_wall(), side_wall()}, halves(p), {}, 0);
   EXPECT_EQ(wc.size(), 4u);
   EXPECT_GE(find(wc, p, 0, 13), 0);
   EXPECT_GE(find(wc, p, 1, 13), 0);
@@ -75,7 +77,7 @@ TEST(WallContacts, NodeListRestrictsTheWall) {
   PlanarWall w = floor_wall();
   w.nodes = {11, 99};
   WallContacts wc;
-  wc.build(p, {w}, kReach, {}, 0);
+  wc.build(p, {w}, halves(p), {}, 0);
   ASSERT_EQ(wc.size(), 1u);
   EXPECT_EQ(p.id[wc.sphere[0]], 11);
 }
@@ -86,7 +88,7 @@ TEST(WallContacts, HistoryCarriedAcrossRebuildAndPermutation) {
   const std::vector<PlanarWall> walls{floor_wall(), side_wall()};
   WallContacts wc;
   wc.rolling = wc.twisting = true;
-  wc.build(p, walls, kReach, {}, 0);
+  wc.build(p, walls, halves(p), {}, 0);
   const int c10 = find(wc, p, 0, 10), c13 = find(wc, p, 1, 13);
   ASSERT_GE(c10, 0);
   ASSERT_GE(c13, 0);
@@ -98,7 +100,7 @@ TEST(WallContacts, HistoryCarriedAcrossRebuildAndPermutation) {
   wc.shear[c13] = {-1, 0, 0};
 
   // plain rebuild
-  wc.build(p, walls, kReach, {}, p.size());
+  wc.build(p, walls, halves(p), {}, p.size());
   int k = find(wc, p, 0, 10);
   ASSERT_GE(k, 0);
   EXPECT_EQ(wc.touching[k], 1);
@@ -109,7 +111,7 @@ TEST(WallContacts, HistoryCarriedAcrossRebuildAndPermutation) {
   // reverse the spheres
   const std::vector<uint32_t> order{3, 2, 1, 0};
   p.permute(order);
-  wc.build(p, walls, kReach, order, p.size());
+  wc.build(p, walls, halves(p), order, p.size());
   k = find(wc, p, 0, 10);
   ASSERT_GE(k, 0);
   EXPECT_EQ(wc.touching[k], 1);
@@ -134,7 +136,7 @@ TEST(WallContacts, HistoryFollowsCompaction) {
   Particles p = spheres(m);
   const std::vector<PlanarWall> walls{floor_wall()};
   WallContacts wc;
-  wc.build(p, walls, kReach, {}, 0);
+  wc.build(p, walls, halves(p), {}, 0);
   const int c = find(wc, p, 0, 13);
   ASSERT_GE(c, 0);
   wc.touching[c] = 1;
@@ -142,7 +144,7 @@ TEST(WallContacts, HistoryFollowsCompaction) {
   // remove spheres 10 and 12 (local 0 and 2)
   const size_t old_n = p.size();
   p.compact({0, 1, 0, 1});
-  wc.build(p, walls, kReach, {1, 3}, old_n);
+  wc.build(p, walls, halves(p), {1, 3}, old_n);
   ASSERT_EQ(p.size(), 2u);
   const int k = find(wc, p, 0, 13);
   ASSERT_GE(k, 0);
@@ -156,15 +158,15 @@ TEST(WallContacts, SphereOutOfReachLosesHistory) {
   Particles p = spheres(m);
   const std::vector<PlanarWall> walls{floor_wall()};
   WallContacts wc;
-  wc.build(p, walls, kReach, {}, 0);
+  wc.build(p, walls, halves(p), {}, 0);
   const int c = find(wc, p, 0, 10);
   wc.touching[c] = 1;
   wc.shear[c] = {1, 1, 1};
   p.x[0].z = 5 * kR;  // away
-  wc.build(p, walls, kReach, {}, p.size());
+  wc.build(p, walls, halves(p), {}, p.size());
   EXPECT_EQ(find(wc, p, 0, 10), -1);
   p.x[0].z = 0.5 * kR;  // back
-  wc.build(p, walls, kReach, {}, p.size());
+  wc.build(p, walls, halves(p), {}, p.size());
   const int k = find(wc, p, 0, 10);
   ASSERT_GE(k, 0);
   EXPECT_EQ(wc.touching[k], 0);

@@ -56,6 +56,21 @@ class NeighbourList {
   // Interaction range added to r_i + r_j (capillary rupture distance).
   double extra_range = 0.0;
   double skin = 0.0;
+  // Per-sphere skins: a pair is listed within r_i + r_j + h_i + h_j (+
+  // extra_range), and the list holds while every sphere stays within its
+  // own half skin h_i of where it was at the build. h_i = skin / 2 for all,
+  // unless `adaptive_skin` and a few spheres outrun the rest (the fastest
+  // more than twice the 90th percentile of the speeds: spheres falling out
+  // of a hopper beside its slow bulk): then a sphere faster than that
+  // percentile gets h_i in proportion to its speed, up to 4 skin / 2, so that
+  // it asks for a rebuild no sooner than the bulk does.
+  bool adaptive_skin = false;
+  std::vector<double> half_skin;  // [n] h_i of the last build
+  std::vector<Vec3> x_built;      // [n] positions at the last build
+  bool uniform_skin = true;       // every h_i = skin / 2 at the last build
+  // True when a sphere has moved past its half skin since the build, its
+  // surface `grown` further by a growth of the radii.
+  bool outrun(const Particles& p, double grown) const;
   PairHistory history;
   int64_t builds = 0;
   // The candidates the last build tested by distance: its work, which
@@ -78,6 +93,9 @@ class NeighbourList {
     a("roll", roll);
     a("twist", twist);
     a("builds", builds);
+    a("half_skin", half_skin);
+    a("x_built", x_built);
+    a("uniform_skin", uniform_skin);
   }
 
   // Builds the list for the current positions. `old_of_new` (may be empty:
@@ -96,6 +114,9 @@ class NeighbourList {
     std::vector<double> twist, vn_prev;
     void clear();
   };
+  // Sets half_skin for the spheres' speeds now (speed: scratch); returns
+  // the largest.
+  double choose_half_skins(const Particles& p, std::vector<double>& speed);
   // Fills `live` (its buffers reused).
   void save_live_contacts(size_t n, size_t old_n, const std::vector<uint32_t>& old_of_new, Live& live) const;
   // The history arrays of the new rows, with the live contacts' springs.

@@ -212,6 +212,7 @@ class Simulation {
     a("momentum", momentum_);
     a("mass_total", mass_total_);
     a("moved_bound", moved_bound_);
+    a("grown_since_build", grown_since_build_);
     a("half_skin", half_skin_);
     a("started", started_);
     a("gravity", gravity_);
@@ -293,6 +294,7 @@ class Simulation {
   // Verlet-skin check without storing positions: the sum over steps of
   // dt * max|v| bounds how far any sphere moved since the last build.
   double moved_bound_ = 0.0;
+  double grown_since_build_ = 0.0;  // the part of moved_bound_ the radii's growth made
   // The last growth's relative radius change, as the grown radii see it
   // (dr / (1 + dr)), until count_growth_work counts its second half; and
   // the contacts' normal force through the overlap a relative growth `dr`

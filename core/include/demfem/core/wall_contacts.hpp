@@ -32,8 +32,9 @@ class WallContacts {
     a("roll", roll);
     a("twist", twist);
   }
-  // `old_of_new` as for NeighbourList::build.
-  void build(const Particles& p, const std::vector<PlanarWall>& walls, double reach,
+  // The walls within r_i + 2 h_i of each sphere (h_i its half skin: it may
+  // move h_i before the next build); `old_of_new` as for NeighbourList::build.
+  void build(const Particles& p, const std::vector<PlanarWall>& walls, const std::vector<double>& half_skin,
              const std::vector<uint32_t>& old_of_new, size_t old_n);
 };
 
