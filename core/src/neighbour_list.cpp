@@ -12,7 +12,7 @@ namespace {
 
 constexpr uint32_t kInvalid = std::numeric_limits<uint32_t>::max();
 constexpr int kMaxClasses = 8;
-constexpr double kDenseCellsPerSphere = 16.0;
+constexpr double kDenseCellsPerSphere = 8.0;
 // Per-sphere skins (adaptive_skin): on when the fastest sphere outruns the
 // 90th percentile by this much; a half skin grows to at most this many h0.
 constexpr double kAdaptiveSkinRatio = 2.0;
@@ -176,7 +176,6 @@ void size_grid(Grid& g, const Domain& domain, const Vec3& lo, const Vec3& hi, do
 struct Bins {
   std::vector<uint32_t> cell_of;                                   // [n] dense cell of each sphere
   std::vector<std::pair<Grid::Key, uint32_t>> keyed[kMaxClasses];  // sparse: (cell, sphere)
-  std::vector<uint32_t> cursor[kMaxClasses];                       // dense: next free place in each cell
 };
 
 void bin(Grid* grids, const Classes& c, const Particles& p, const std::vector<double>& half_skin,
@@ -230,15 +229,18 @@ void bin(Grid* grids, const Classes& c, const Particles& p, const std::vector<do
     }
     for (size_t q = 0; q < g.cells(); ++q) g.cell_start[q + 1] += g.cell_start[q];
   }
-  {
-    std::vector<uint32_t>* cursor = bins.cursor;
-    for (int k = 0; k < c.count; ++k)
-      if (c.members[k] && !grids[k].sparse)
-        cursor[k].assign(grids[k].cell_start.begin(), grids[k].cell_start.end() - 1);
-    for (size_t i = 0; i < n; ++i) {
-      Grid& g = grids[c.of[i]];
-      if (!g.sparse) g.items[cursor[c.of[i]][cell_of[i]]++] = static_cast<uint32_t>(i);
-    }
+  // Each sphere into the next place of its cell, the cell's start serving
+  // as its cursor (no copy of the starts: a dense grid has up to 8 cells a
+  // sphere), then the starts moved back by one cell.
+  for (size_t i = 0; i < n; ++i) {
+    Grid& g = grids[c.of[i]];
+    if (!g.sparse) g.items[g.cell_start[cell_of[i]]++] = static_cast<uint32_t>(i);
+  }
+  for (int k = 0; k < c.count; ++k) {
+    Grid& g = grids[k];
+    if (c.members[k] == 0 || g.sparse) continue;
+    for (size_t q = g.cells(); q > 0; --q) g.cell_start[q] = g.cell_start[q - 1];
+    g.cell_start[0] = 0;
   }
   for (int k = 0; k < c.count; ++k) {
     Grid& g = grids[k];
@@ -468,7 +470,7 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
   // Drop a slack grown far past the list (spheres discharged, or the first
   // build with no old size to reserve from).
   const size_t np = partner.size();
-  if (partner.capacity() > 2 * np + 1024) {
+  if (partner.capacity() > np + np / 4 + 1024) {
     partner.shrink_to_fit();
     image.shrink_to_fit();
     touching.clear();
@@ -488,14 +490,16 @@ void NeighbourList::build(const Particles& p, const Domain& domain, const std::v
 void NeighbourList::restore_history(const Live& live) {
   // Give every saved contact's history to the same pair in the new list.
   const size_t n = row_start.size() - 1, np = partner.size();
-  // Grown with the partners' slack, so that a list that breathes by a few
+  // Grown with a slack of an eighth, so that a list that breathes by a few
   // pairs from build to build keeps its arrays.
-  const size_t room = partner.capacity();
-  touching.reserve(room);
-  shear.reserve(room);
-  if (history.normal_velocity) vn_prev.reserve(room);
-  if (history.rolling) roll.reserve(room);
-  if (history.twisting) twist.reserve(room);
+  if (touching.capacity() < np) {
+    const size_t room = np + np / 8 + 16;
+    touching.reserve(room);
+    shear.reserve(room);
+    if (history.normal_velocity) vn_prev.reserve(room);
+    if (history.rolling) roll.reserve(room);
+    if (history.twisting) twist.reserve(room);
+  }
   touching.assign(np, 0);
   shear.assign(np, Vec3{});
   vn_prev.assign(history.normal_velocity ? np : 0, 0.0);

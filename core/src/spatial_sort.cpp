@@ -21,7 +21,7 @@ std::vector<uint32_t> spatial_sort_order(const Particles& p, const Domain& domai
       hi[k] = domain.hi[k];
     }
   // Cell counts in doubles (a stray sphere may make the span huge), then
-  // coarsened to at most about 16 cells per sphere (the neighbour search's
+  // coarsened to at most about 8 cells per sphere (the neighbour search's
   // dense limit: a hopper's spheres keep cells of their own size).
   double h = cell > 0.0 ? cell : 1.0;
   double dims[3];
@@ -29,7 +29,7 @@ std::vector<uint32_t> spatial_sort_order(const Particles& p, const Domain& domai
     for (int k = 0; k < 3; ++k) dims[k] = 1.0 + std::floor((hi[k] - lo[k]) / h);
   };
   size_grid();
-  const double max_cells = 16.0 * static_cast<double>(n) + 65536.0;
+  const double max_cells = 8.0 * static_cast<double>(n) + 65536.0;
   while (dims[0] * dims[1] * dims[2] > max_cells) {
     h *= std::max(1.01, std::cbrt(dims[0] * dims[1] * dims[2] / max_cells));
     size_grid();
