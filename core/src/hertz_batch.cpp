@@ -66,8 +66,22 @@ struct HertzBatch {
   }
 
   void run() {
+    if (p.size() == 0) return;
+    // Without a periodic axis every image is the sphere itself: the scan
+    // reads no image code and adds no shift.
+    bool periodic = false;
+    for (const Vec3& s : nl.shift) periodic = periodic || norm2(s) > 0.0;
+    if (periodic)
+      scan<true>();
+    else
+      scan<false>();
+    flush();
+    close_owner(0);
+  }
+
+  template <bool Periodic>
+  void scan() {
     const size_t n = p.size();
-    if (n == 0) return;
     const Vec3* __restrict x = p.x.data();
     const double* __restrict rad = p.radius.data();
     const uint32_t* __restrict row = nl.row_start.data();
@@ -81,7 +95,7 @@ struct HertzBatch {
       const double ri = rad[i];
       for (uint32_t k = row[i]; k < row[i + 1]; ++k) {
         const uint32_t j = partner[k];
-        const Vec3 d = xi - (x[j] + shift[image[k]]);
+        const Vec3 d = Periodic ? xi - (x[j] + shift[image[k]]) : xi - x[j];
         const double r2 = norm2(d);
         const double rsum = ri + rad[j];
         // Without a branch on it: whether a pair of a flowing packing
@@ -108,8 +122,6 @@ struct HertzBatch {
         if (b.size == kBatch) flush();
       }
     }
-    flush();
-    close_owner(0);
   }
 
   void flush() {

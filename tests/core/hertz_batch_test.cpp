@@ -23,6 +23,7 @@ struct Case {
   int parts;
   double fric;
   int spheres;
+  bool periodic = false;  // along x and y (pairs across the sides)
 };
 
 // Spheres of radius 1 mm +- 30 % scattered in a cube so that many overlap
@@ -87,9 +88,22 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
   ASSERT_TRUE(hertz_batch_applies(cp, NeighbourList{}));
   std::mt19937 rng(7u + static_cast<unsigned>(c.spheres) + static_cast<unsigned>(10 * c.fric));
   Particles pa = random_packing(m, c.spheres, rng);
+  Domain domain;
+  if (c.periodic) {
+    const double side = 1e-3 * 1.6 * std::cbrt(static_cast<double>(c.spheres));
+    domain.bounded = true;
+    domain.lo = {0.0, 0.0, -1.0};
+    domain.hi = {side, side, 1.0};
+    domain.periodic = {true, true, false};
+  }
   NeighbourList la;
   la.skin = 2e-4;
-  la.build(pa, m.domain, {});
+  la.build(pa, domain, {});
+  if (c.periodic) {
+    int across = 0;
+    for (uint8_t img : la.image) across += img != kNoImage;
+    ASSERT_GT(across, 10) << "pairs across the periodic sides";
+  }
   Particles pb = pa;
   NeighbourList lb = la;
   const double dt = 2e-6;
@@ -133,11 +147,12 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
 
 INSTANTIATE_TEST_SUITE_P(Packings, HertzBatch,
                          ::testing::Values(Case{1, 0.5, 300}, Case{1, 0.0, 300}, Case{2, 0.5, 400},
-                                           Case{2, 0.0, 150}, Case{1, 0.5, 20}),
+                                           Case{2, 0.0, 150}, Case{1, 0.5, 20}, Case{1, 0.5, 300, true},
+                                           Case{2, 0.5, 200, true}),
                          [](const ::testing::TestParamInfo<Case>& i) {
                            return "parts" + std::to_string(i.param.parts) +
                                   (i.param.fric > 0.0 ? "_friction_" : "_frictionless_") +
-                                  std::to_string(i.param.spheres);
+                                  std::to_string(i.param.spheres) + (i.param.periodic ? "_periodic" : "");
                          });
 
 TEST(HertzBatch, RunsOnNoSpheres) {
