@@ -36,6 +36,8 @@ struct Batch {
   // law
   double fn[kBatch], kt[kBatch], gt[kBatch], kn[kBatch];
   double spring2[kBatch], limit[kBatch], scale[kBatch];  // Coulomb's limit
+  double vrx[kBatch], vry[kBatch], vrz[kBatch];          // v_i - v_j (geometry, for the slip)
+  double lever_i[kBatch], lever_j[kBatch];               // r - d/2 (tangential, for the torques)
 };
 
 template <bool Single, bool Record, bool Tangential>
@@ -155,7 +157,11 @@ struct HertzBatch {
       st.deep = std::max(st.deep, overlap - kDeepOverlap * std::min(ri, rj));
       b.m_eff[q] = dist * rsum * inv;
       b.r_eff[q] = ri * rj * dist * im_sum * inv;
-      b.vn[q] = dot(v[i] - v[j], nrm);
+      const Vec3 vr = v[i] - v[j];
+      b.vrx[q] = vr.x;
+      b.vry[q] = vr.y;
+      b.vrz[q] = vr.z;
+      b.vn[q] = dot(vr, nrm);
     }
   }
 
@@ -178,14 +184,15 @@ struct HertzBatch {
   // limit's root and quotient go in a loop of their own, without a branch.
   void tangential(int m) {
     const double* __restrict rad = p.radius.data();
-    const Vec3* __restrict v = p.v.data();
     const Vec3* __restrict w = p.w.data();
     Vec3* __restrict shear = nl.shear.data();
     for (int q = 0; q < m; ++q) {
       const uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
       const Vec3 nrm{b.nx[q], b.ny[q], b.nz[q]};
       const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
-      const Vec3 vr = v[i] - v[j];
+      b.lever_i[q] = lever_i;
+      b.lever_j[q] = lever_j;
+      const Vec3 vr{b.vrx[q], b.vry[q], b.vrz[q]};
       const Vec3 vt = vr - b.vn[q] * nrm - cross(lever_i * w[i] + lever_j * w[j], nrm);
       law::advance_spring(shear[k], nrm, vt, dt);
       b.spring2[q] = b.kt[q] * b.kt[q] * norm2(shear[k]);
@@ -209,7 +216,6 @@ struct HertzBatch {
 
   // The forces and torques, in the list's order.
   void apply(int m) {
-    const double* __restrict rad = p.radius.data();
     Vec3* __restrict f = p.f.data();
     Vec3* __restrict t = p.t.data();
     uint8_t* __restrict touching = nl.touching.data();
@@ -224,7 +230,7 @@ struct HertzBatch {
       if constexpr (Tangential) {
         const Vec3 ft{b.dx[q], b.dy[q], b.dz[q]};
         force += ft;
-        const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
+        const double lever_i = b.lever_i[q], lever_j = b.lever_j[q];
         const Vec3 arm = cross(nrm, ft);  // torque per unit lever, with a minus sign
         ti -= lever_i * arm;
         t[j] -= lever_j * arm;
