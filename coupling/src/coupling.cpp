@@ -372,6 +372,7 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
   const Particles& p = dem.particles();
   const double dt = dem.dt();
   try {
+    bool order_changed = false;
     if (dem.layout_changes() != seen_layout_) {  // the DEM reordered, removed or added spheres
       const std::vector<uint32_t>* map = nullptr;
       size_t old_size = 0;
@@ -379,7 +380,7 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
         remap_candidates(p, fem, *map, old_size);
       } else {
         refresh_coupled(p);
-        steps_since_search_ = def_.bsort;  // search again for the new order
+        order_changed = true;  // search again for the new order
       }
       rekey_history(p);
       seen_layout_ = dem.layout_changes();
@@ -397,8 +398,13 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
     // of it each. The surface past its half: every sphere searched again;
     // a sphere past its own: that sphere alone, so that the fastest sphere
     // (one falling out of a hopper) does not search the slow bulk again.
-    if (searches_ == 0 || steps_since_search_ >= def_.bsort ||
-        moved_nodes_ + moved_spheres_ > 0.5 * margin_) {
+    // Every BSORT steps a surface that has moved at all is searched again
+    // (its bound reset, the clearances tightened); a still one (fixed, or
+    // an anchored rigid part: a hopper's wall, a box's floor) never needs
+    // it: its candidates hold until a sphere moves, and a sphere that moves
+    // is looked up alone.
+    const bool periodic = steps_since_search_ >= def_.bsort && moved_nodes_ > 0.0;
+    if (searches_ == 0 || order_changed || periodic || moved_nodes_ + moved_spheres_ > 0.5 * margin_) {
       search(p, fem);
     } else {
       add_local_motion(p, fem, dt, vn2 == 0.0);

@@ -188,12 +188,43 @@ TEST(CouplingContact, FastSphereNeverMissesAThinMovingShell) {
   }
 }
 
+TEST(CouplingContact, AMovingSurfaceIsSearchedAgainEveryBsortSteps) {
+  // A plate creeping up at 1 mm/s, far too slowly to reach half the margin in
+  // 1000 steps of 1e-6 s: its bound is reset by a search every BSORT = 100
+  // steps all the same (a still plate is not: the test above).
+  for (coupling::BroadPhaseKind kind : {coupling::BroadPhaseKind::FclTree, coupling::BroadPhaseKind::Grid}) {
+    fem::Model fm;
+    const int32_t mi = fm.add_material(test::rigid(1, 7850.0, 1e15, 0.3));
+    const int32_t part = fm.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
+    test::add_plate(fm, part, 0.1, 0.1, 4, 4, 1e-4);
+    fem::PrescribedMotion up;
+    up.rigid_part = part;
+    up.dof = 3;
+    up.vad = 0;
+    Loading fem_loading;
+    fem_loading.curves.push_back(test::curve(1, {0.0, 1.0}, {1e-3, 1e-3}));
+    up.curve = 0;
+    fm.motions.push_back(up);
+    Model m = sphere_model(1e9);
+    Particles p;
+    test::add_sphere(p, m, 1, 1e-3, {0.05, 0.05, 1.2e-3});
+    CouplingDefinition def;
+    def.bsort = 100;
+    CoupledRun run(std::move(m), std::move(p), std::move(fm), def, 1e-6, kind, {}, std::move(fem_loading),
+                   {});
+    for (int k = 0; k < 1000; ++k) ASSERT_EQ(run.step(), Status::Ok);
+    EXPECT_GE(run.coupling->searches(), 10);
+    EXPECT_LE(run.coupling->searches(), 12);
+  }
+}
+
 TEST(CouplingContact, AFastSphereIsLookedUpAloneAndStillBounces) {
   // A sphere resting on a fixed plate of 20 x 20 quads and another falling
   // onto it from 2 cm at 5 m/s (a hopper's outflow beside its bulk): the fast
   // one outruns half the margin every few steps and is looked up again on
   // its own; the slow one keeps its candidates and its contact, and the plate
-  // is never searched again for every sphere (BSORT out of reach).
+  // is never searched again for every sphere: it stays still, so BSORT's
+  // periodic search (100 steps, 200 times over) has nothing to refresh.
   for (coupling::BroadPhaseKind kind : {coupling::BroadPhaseKind::FclTree, coupling::BroadPhaseKind::Grid}) {
     Model m = sphere_model(1e9);
     Loading dem_loading;
@@ -203,7 +234,7 @@ TEST(CouplingContact, AFastSphereIsLookedUpAloneAndStillBounces) {
     test::add_sphere(p, m, 1, r, {-0.2, 0.0, r + kPlateHalfThickness});
     test::add_sphere(p, m, 2, r, {0.2, 0.0, 0.02}, {0.0, 0.0, -5.0});
     CouplingDefinition def;
-    def.bsort = 1000000;
+    def.bsort = 100;
     def.damp = 0.2;
     CoupledRun run(std::move(m), std::move(p), test::fixed_rigid_plate(1.0, 20), def, 1e-6, kind,
                    std::move(dem_loading));
