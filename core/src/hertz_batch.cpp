@@ -38,6 +38,11 @@ struct Batch {
   double spring2[kBatch], limit[kBatch], scale[kBatch];  // Coulomb's limit
   double vrx[kBatch], vry[kBatch], vrz[kBatch];          // v_i - v_j (geometry, for the slip)
   double lever_i[kBatch], lever_j[kBatch];               // r - d/2 (tangential, for the torques)
+  // gathered from the spheres and the list for the arithmetic loops
+  double rsum[kBatch], rprod[kBatch], rmin[kBatch], im_sum[kBatch];
+  double wx[kBatch], wy[kBatch], wz[kBatch];  // lever_i w_i + lever_j w_j
+  double sx[kBatch], sy[kBatch], sz[kBatch];  // the spring xi
+  double mu[kBatch];
 };
 
 template <bool Single, bool Record, bool Tangential>
@@ -137,32 +142,47 @@ struct HertzBatch {
   }
 
   // n, the overlap, m* and R*, vn: one division for 1/dist, m* and R*.
+  // What the spheres hold is gathered first, in a loop of loads; the
+  // arithmetic then runs on the batch's arrays alone, where the compiler
+  // puts several contacts in one vector (the roots and the division are
+  // what a contact waits for).
   void geometry(int m) {
     const double* __restrict rad = p.radius.data();
     const double* __restrict im = p.inv_mass.data();
     const Vec3* __restrict v = p.v.data();
     for (int q = 0; q < m; ++q) {
       const uint32_t i = b.i[q], j = b.j[q];
-      const double ri = rad[i], rj = rad[j], rsum = ri + rj;
-      const double dist = std::max(std::sqrt(b.r2[q]), 1e-12 * rsum);
-      const double im_sum = im[i] + im[j];
-      const double inv = 1.0 / (dist * im_sum * rsum);
-      const double s = im_sum * rsum * inv;
-      const Vec3 nrm = s * Vec3{b.dx[q], b.dy[q], b.dz[q]};
-      b.nx[q] = nrm.x;
-      b.ny[q] = nrm.y;
-      b.nz[q] = nrm.z;
-      const double overlap = rsum - dist;
-      b.overlap[q] = overlap;
-      st.deep = std::max(st.deep, overlap - kDeepOverlap * std::min(ri, rj));
-      b.m_eff[q] = dist * rsum * inv;
-      b.r_eff[q] = ri * rj * dist * im_sum * inv;
+      const double ri = rad[i], rj = rad[j];
+      b.rsum[q] = ri + rj;
+      b.rprod[q] = ri * rj;
+      b.rmin[q] = std::min(ri, rj);
+      b.im_sum[q] = im[i] + im[j];
       const Vec3 vr = v[i] - v[j];
       b.vrx[q] = vr.x;
       b.vry[q] = vr.y;
       b.vrz[q] = vr.z;
-      b.vn[q] = dot(vr, nrm);
     }
+    for (int q = 0; q < m; ++q) {
+      const double rsum = b.rsum[q], im_sum = b.im_sum[q];
+      const double dist = std::max(std::sqrt(b.r2[q]), 1e-12 * rsum);
+      const double inv = 1.0 / (dist * im_sum * rsum);
+      const double s = im_sum * rsum * inv;
+      const double nx = s * b.dx[q], ny = s * b.dy[q], nz = s * b.dz[q];
+      b.nx[q] = nx;
+      b.ny[q] = ny;
+      b.nz[q] = nz;
+      const double overlap = rsum - dist;
+      b.overlap[q] = overlap;
+      b.rmin[q] = overlap - kDeepOverlap * b.rmin[q];  // the guard's excess, in place
+      b.m_eff[q] = dist * rsum * inv;
+      b.r_eff[q] = b.rprod[q] * dist * im_sum * inv;
+      b.vn[q] = b.vrx[q] * nx + b.vry[q] * ny + b.vrz[q] * nz;
+    }
+    // The blow-up guard's maximum in a loop of its own: a running maximum
+    // would keep the loop above from being vectorized.
+    double deep = st.deep;
+    for (int q = 0; q < m; ++q) deep = std::max(deep, b.rmin[q]);
+    st.deep = deep;
   }
 
   // Hertz's spring and dashpot (law::hertz_contact): Fn = kn d - gn vn.
@@ -179,24 +199,43 @@ struct HertzBatch {
   }
 
   // The spring with history and Coulomb's limit (law::tangential_force, its
-  // steps one loop each) on the slip at the contact point, levers r - d/2.
-  // Whether a contact slides changes from one to the next in a flow: the
-  // limit's root and quotient go in a loop of their own, without a branch.
+  // steps) on the slip at the contact point, levers r - d/2. The spins and
+  // springs are gathered, the law runs on the batch's arrays (a vector of
+  // contacts at a time; whether one slides is a select, not a branch: it
+  // changes from one contact to the next in a flow), the springs go back.
   void tangential(int m) {
     const double* __restrict rad = p.radius.data();
     const Vec3* __restrict w = p.w.data();
     Vec3* __restrict shear = nl.shear.data();
     for (int q = 0; q < m; ++q) {
-      const uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
-      const Vec3 nrm{b.nx[q], b.ny[q], b.nz[q]};
+      const uint32_t i = b.i[q], j = b.j[q];
       const double lever_i = rad[i] - 0.5 * b.overlap[q], lever_j = rad[j] - 0.5 * b.overlap[q];
       b.lever_i[q] = lever_i;
       b.lever_j[q] = lever_j;
+      const Vec3 wl = lever_i * w[i] + lever_j * w[j];
+      b.wx[q] = wl.x;
+      b.wy[q] = wl.y;
+      b.wz[q] = wl.z;
+      const Vec3 xi = shear[b.k[q]];
+      b.sx[q] = xi.x;
+      b.sy[q] = xi.y;
+      b.sz[q] = xi.z;
+      if constexpr (!Single) b.mu[q] = model(i, j).mu;
+    }
+    const double mu0 = cp.pair[0].mu;
+    for (int q = 0; q < m; ++q) {
+      const Vec3 nrm{b.nx[q], b.ny[q], b.nz[q]};
       const Vec3 vr{b.vrx[q], b.vry[q], b.vrz[q]};
-      const Vec3 vt = vr - b.vn[q] * nrm - cross(lever_i * w[i] + lever_j * w[j], nrm);
-      law::advance_spring(shear[k], nrm, vt, dt);
-      b.spring2[q] = b.kt[q] * b.kt[q] * norm2(shear[k]);
-      b.limit[q] = model(i, j).mu * std::fabs(b.fn[q]);
+      const Vec3 vt = vr - b.vn[q] * nrm - cross(Vec3{b.wx[q], b.wy[q], b.wz[q]}, nrm);
+      Vec3 xi{b.sx[q], b.sy[q], b.sz[q]};
+      law::advance_spring(xi, nrm, vt, dt);
+      const double spring2 = b.kt[q] * b.kt[q] * norm2(xi);
+      const double limit = (Single ? mu0 : b.mu[q]) * std::fabs(b.fn[q]);
+      b.spring2[q] = spring2;
+      b.limit[q] = limit;
+      b.sx[q] = xi.x;
+      b.sy[q] = xi.y;
+      b.sz[q] = xi.z;
       // kept in the geometry's arrays, done with: the slip, then the force
       b.dx[q] = vt.x;
       b.dy[q] = vt.y;
@@ -204,14 +243,18 @@ struct HertzBatch {
     }
     for (int q = 0; q < m; ++q) b.scale[q] = law::coulomb_scale(b.spring2[q], b.limit[q]);
     for (int q = 0; q < m; ++q) {
-      Vec3& xi = shear[b.k[q]];
-      xi *= b.scale[q];
+      const double scale = b.scale[q];
+      const Vec3 xi{scale * b.sx[q], scale * b.sy[q], scale * b.sz[q]};
+      b.sx[q] = xi.x;
+      b.sy[q] = xi.y;
+      b.sz[q] = xi.z;
       const Vec3 ft = law::spring_force(xi, {b.dx[q], b.dy[q], b.dz[q]}, b.kt[q], b.gt[q],
                                         law::slides(b.spring2[q], b.limit[q]));
       b.dx[q] = ft.x;
       b.dy[q] = ft.y;
       b.dz[q] = ft.z;
     }
+    for (int q = 0; q < m; ++q) shear[b.k[q]] = {b.sx[q], b.sy[q], b.sz[q]};
   }
 
   // The forces and torques, in the list's order.
