@@ -4,6 +4,7 @@ add_library(demfem_core
   src/contact_model.cpp
   src/particles.cpp
   src/neighbour_list.cpp
+  src/neighbour_insert.cpp
   src/wall_contacts.cpp
   src/forces.cpp
   src/hertz_batch.cpp

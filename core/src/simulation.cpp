@@ -315,6 +315,7 @@ Status Simulation::step(bool energy, bool record) {
   }
   moved_bound_ += dt_ * std::sqrt(vmax2);
   bool injected = false;
+  const size_t before_injection = p_.size();
   if (!injectors_.empty()) {
     try {
       injected = inject();
@@ -327,9 +328,11 @@ Status Simulation::step(bool energy, bool record) {
   // a rebuild, unless the spheres have skins of their own (fast ones wider)
   // and each is still within its own.
   const bool outrun = moved_bound_ > half_skin_ && (nl_.uniform_skin || nl_.outrun(p_, grown_since_build_));
+  // New spheres alone join the lists as they stand (neighbour_insert.cpp);
+  // a rebuild when one is due anyway, or where they cannot.
   if (outrun || injected || bonds_.changed()) {
     try {
-      rebuild(false);
+      if (outrun || bonds_.changed() || !add_injected(before_injection)) rebuild(false);
     } catch (const Error& e) {
       return fail(e.status(), e.what());
     } catch (const std::exception& e) {  // std::bad_alloc: the step still never throws
@@ -371,6 +374,13 @@ void Simulation::check_initial_overlaps() {
                                   "the spheres apart)"));
   warnings_.push_back(os.str() +
                       " (they push apart at the first step; PENCHK = 1 in *DEMFEM_DE_MODEL refuses them)");
+}
+
+bool Simulation::add_injected(size_t old_n) {
+  if (!nl_.insert(p_, model_.domain, old_n)) return false;
+  wc_.build(p_, model_.walls, nl_.half_skin, {}, old_n);
+  count_momentum();  // the new spheres' momentum
+  return true;
 }
 
 bool Simulation::inject() {

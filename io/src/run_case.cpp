@@ -235,6 +235,7 @@ Summary run_world(world::World& world_, const RunOptions& opt) {
     sum.wall_seconds = loop_seconds;
     sum.particle_steps_per_second = loop_seconds > 0.0 ? particle_steps / loop_seconds : 0.0;
     sum.neighbour_builds = world->dem().neighbours().builds;
+    sum.neighbour_insertions = world->dem().neighbours().insertions;
     sum.seconds_dem = world->phase_seconds().dem;
     sum.seconds_fe = world->phase_seconds().fe;
     sum.seconds_coupling = world->phase_seconds().coupling;

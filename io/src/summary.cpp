@@ -32,7 +32,7 @@ void write_summary(const std::string& path, const Summary& s) {
   std::fprintf(f,
                "{\n  \"status\": %s,\n  \"message\": %s,\n  \"end_time\": %.9e,\n  \"steps\": %lld,\n"
                "  \"dt\": %.9e,\n  \"particles\": %lld,\n  \"contacts\": %lld,\n  \"removed\": %lld,\n"
-               "  \"neighbour_builds\": %lld,\n"
+               "  \"neighbour_builds\": %lld,\n  \"neighbour_insertions\": %lld,\n"
                "  \"wall_seconds\": %.6f,\n  \"particle_steps_per_second\": %.6e,\n  \"seconds_dem\": %.6f,\n"
                "  \"seconds_fe\": %.6f,\n  \"seconds_coupling\": %.6f,\n  \"fe_nodes\": %lld,\n"
                "  \"fe_elements\": %lld,\n  \"rigid_bodies\": %lld,\n  \"fe_folded_points\": %lld,\n"
@@ -42,12 +42,12 @@ void write_summary(const std::string& path, const Summary& s) {
                json_string(s.status).c_str(), json_string(s.message).c_str(), s.end_time,
                static_cast<long long>(s.steps), s.dt, static_cast<long long>(s.particles),
                static_cast<long long>(s.contacts), static_cast<long long>(s.removed),
-               static_cast<long long>(s.neighbour_builds), s.wall_seconds, s.particle_steps_per_second,
-               s.seconds_dem, s.seconds_fe, s.seconds_coupling, static_cast<long long>(s.fe_nodes),
-               static_cast<long long>(s.fe_elements), static_cast<long long>(s.rigid_bodies),
-               static_cast<long long>(s.fe_folded_points), static_cast<long long>(s.fe_membrane_substeps),
-               static_cast<long long>(s.couplings), static_cast<long long>(s.injected), s.injected_mass,
-               s.removed_mass);
+               static_cast<long long>(s.neighbour_builds), static_cast<long long>(s.neighbour_insertions),
+               s.wall_seconds, s.particle_steps_per_second, s.seconds_dem, s.seconds_fe, s.seconds_coupling,
+               static_cast<long long>(s.fe_nodes), static_cast<long long>(s.fe_elements),
+               static_cast<long long>(s.rigid_bodies), static_cast<long long>(s.fe_folded_points),
+               static_cast<long long>(s.fe_membrane_substeps), static_cast<long long>(s.couplings),
+               static_cast<long long>(s.injected), s.injected_mass, s.removed_mass);
   if (std::fclose(f) != 0) throw Error(Status::IoError, path + ": write failed");
 }
 

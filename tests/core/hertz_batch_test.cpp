@@ -141,7 +141,9 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
   }
   // The case is what it claims: contacts in every batch fill, and some that opened.
   EXPECT_GE(contacts / 40, c.spheres / 5);
-  if (c.spheres >= 300) EXPECT_GT(contacts / 40, 2 * 64);  // several batches a step
+  if (c.spheres >= 300) {
+    EXPECT_GT(contacts / 40, 2 * 64);  // several batches a step
+  }
   EXPECT_GT(forgotten, 0);
 }
 

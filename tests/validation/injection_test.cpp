@@ -91,6 +91,50 @@ TEST(Injection, MassMatchesTheRateWithoutOverlapAtInsertion) {
   EXPECT_EQ(static_cast<int64_t>(sim.size()) + sim.removed(), sim.injected());
 }
 
+TEST(Injection, NewSpheresJoinTheListsWithoutRebuildsAndEveryContactIsListed) {
+  // The source's spheres pile up on a floor 0.2 m under it; each event's
+  // spheres join the list as it stands (neighbour_insert.cpp) unless the
+  // step rebuilds anyway, and every tenth step each touching pair is in the
+  // list (against every pair of the spheres, O(n^2)).
+  Model m = source_model();
+  m.walls.push_back({{0, 0, 0.3}, {0, 0, 1}, 0.0, {}});
+  Simulation sim(m, Particles{}, kGravity, end_time());
+  int64_t events = 0, checked_pairs = 0;
+  size_t last_n = 0;
+  while (sim.time() < 0.4) {
+    ASSERT_EQ(sim.step(), Status::Ok) << sim.last_error();
+    const Particles& p = sim.particles();
+    events += p.size() > last_n;
+    last_n = p.size();
+    if (sim.steps() % 10 != 0) continue;
+    const NeighbourList& nl = sim.neighbours();
+    std::vector<std::pair<int64_t, int64_t>> listed;
+    for (size_t i = 0; i < p.size(); ++i)
+      for (uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+        listed.emplace_back(std::min(p.id[i], p.id[nl.partner[k]]), std::max(p.id[i], p.id[nl.partner[k]]));
+    std::sort(listed.begin(), listed.end());
+    for (size_t i = 0; i < p.size(); ++i)
+      for (size_t j = i + 1; j < p.size(); ++j)
+        if (norm(p.x[i] - p.x[j]) < p.radius[i] + p.radius[j]) {
+          ++checked_pairs;
+          ASSERT_TRUE(
+              std::binary_search(listed.begin(), listed.end(),
+                                 std::make_pair(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]))))
+              << "spheres " << p.id[i] << " and " << p.id[j] << " touch unlisted at step " << sim.steps();
+        }
+  }
+  const NeighbourList& nl = sim.neighbours();
+  std::printf(
+      "injection into the lists: %lld events, %lld insertions, %lld builds, %lld touching pairs checked\n",
+      static_cast<long long>(events), static_cast<long long>(nl.insertions),
+      static_cast<long long>(nl.builds), static_cast<long long>(checked_pairs));
+  EXPECT_GT(events, 100);
+  EXPECT_GT(checked_pairs, 1000);
+  // An event on a step whose motion rebuilds anyway goes with the build
+  // (the falling stream rebuilds every few steps here); the others join.
+  EXPECT_GT(nl.insertions, events / 2);
+}
+
 TEST(Injection, IdsAreUniqueStableAndAboveTheDecksNodes) {
   Model m = source_model();
   m.first_injected_id = 1000;

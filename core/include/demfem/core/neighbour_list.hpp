@@ -73,6 +73,7 @@ class NeighbourList {
   bool outrun(const Particles& p, double grown) const;
   PairHistory history;
   int64_t builds = 0;
+  int64_t insertions = 0;  // calls of insert() that added spheres without a build
   // The candidates the last build tested by distance: its work, which
   // grows with the spheres and their neighbours, not with the space they
   // spread over (a sparse grid for a sparse cloud).
@@ -93,6 +94,7 @@ class NeighbourList {
     a("roll", roll);
     a("twist", twist);
     a("builds", builds);
+    a("insertions", insertions);
     a("half_skin", half_skin);
     a("x_built", x_built);
     a("uniform_skin", uniform_skin);
@@ -102,6 +104,14 @@ class NeighbourList {
   // identity) maps each local index to the index it had when the previous
   // list was built, so history follows the spheres through a reordering.
   void build(const Particles& p, const Domain& domain, const std::vector<uint32_t>& old_of_new);
+
+  // Adds the spheres [old_n, n) appended since the list was built for the
+  // first old_n (a source's new spheres; the old ones neither moved in
+  // memory nor passed their half skins): their pairs join the rows, old
+  // pairs and their histories untouched (neighbour_insert.cpp). False,
+  // the list unchanged, where a build must do it instead: a periodic axis,
+  // or new spheres spread over more cells than a build would take.
+  bool insert(const Particles& p, const Domain& domain, size_t old_n);
 
  private:
   // The touching pairs of the old list under their new indices, sorted by owner.

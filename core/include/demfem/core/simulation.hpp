@@ -249,6 +249,9 @@ class Simulation {
  private:
   void validate() const;
   void rebuild(bool force_sort);
+  // The spheres [old_n, n) a source just appended into the lists without
+  // a rebuild; false where a rebuild must take them.
+  bool add_injected(size_t old_n);
   bool inject();  // the injections' spheres of this step; true if any
   void compute_forces(bool energy, bool record);
   Status fail(Status s, std::string msg);

@@ -209,6 +209,7 @@ struct Summary {
   int64_t contacts = 0;
   int64_t removed = 0;
   int64_t neighbour_builds = 0;  // neighbour list builds since the start (LAMMPS's "Neighbor list builds")
+  int64_t neighbour_insertions = 0;  // a source's spheres added to the lists without a build
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
   // Of wall_seconds, the steps' phases (world::World::phase_seconds): the
