@@ -167,6 +167,7 @@ void DeSurfaceCoupling::refresh_coupled(const Particles& p) {
 }
 
 void DeSurfaceCoupling::list_active() {
+  sphere_clear_.assign(coupled_.size(), -std::numeric_limits<double>::infinity());
   active_.clear();
   for (size_t k = 0; k < coupled_.size(); ++k)
     if (cand_.start[k + 1] > cand_.start[k]) active_.push_back(static_cast<uint32_t>(k));
@@ -246,6 +247,7 @@ void DeSurfaceCoupling::query_fresh(const fem::Structure& fem, bool rows_changed
     fresh_centre_[f] = centre_[fresh_[f]];
     fresh_radius_[f] = radius_[fresh_[f]];
     sphere_moved_[fresh_[f]] = 0.0;
+    if (fresh_[f] < sphere_clear_.size()) sphere_clear_[fresh_[f]] = -std::numeric_limits<double>::infinity();
   }
   broad_->query(fresh_centre_.data(), fresh_radius_.data(), fresh_.size(), margin_ + moved_nodes_,
                 fresh_cand_);

@@ -130,12 +130,19 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
   scratch_.clear();
   scratch_seg_.clear();
   const double sphere_moved = sphere_moved_[k] + moved_everywhere_;
+  // The least clearance left (a candidate within reach, or one whose gap
+  // is not known: none), for the skip of the next steps.
+  double least = std::numeric_limits<double>::infinity();
   for (uint32_t c = cand_.start[k]; c < cand_.start[k + 1]; ++c) {
     const uint32_t s = cand_.segment[c];
     // Still clear: its gap at the last exact distance exceeds the sphere's
     // and the segment's motion since.
     const double now = sphere_moved + seg_moved_[s];
-    if (now < cand_clear_[c]) continue;
+    if (now < cand_clear_[c]) {
+      least = std::min(least, cand_clear_[c]);
+      continue;
+    }
+    least = std::min(least, now);  // until a gap is known below
     const std::array<int32_t, 4>& nd = seg_node_[s];
     const std::array<Vec3, 4> xs{xn[static_cast<size_t>(nd[0])], xn[static_cast<size_t>(nd[1])],
                                  xn[static_cast<size_t>(nd[2])], xn[static_cast<size_t>(nd[3])]};
@@ -144,13 +151,20 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
     // pass within reach.
     const double reach = r + seg_half_t_[s];
     const bool triangle = nd[2] == nd[3];
-    bool apart = false;
-    for (int ax = 0; ax < 3 && !apart; ++ax) {
+    // The centre's distance outside the segment's box along an axis (the
+    // first past the reach): a lower bound of its distance to the segment.
+    double outside = 0.0;
+    for (int ax = 0; ax < 3 && !(outside > reach); ++ax) {
       const double lo = std::min({xs[0][ax], xs[1][ax], xs[2][ax], xs[3][ax]});
       const double hi = std::max({xs[0][ax], xs[1][ax], xs[2][ax], xs[3][ax]});
-      apart = xc[ax] < lo - reach || xc[ax] > hi + reach;
+      outside = std::max({outside, lo - xc[ax], xc[ax] - hi});
     }
-    if (apart) continue;
+    if (outside > reach) {
+      // clear until the motion closes the gap to the box
+      cand_clear_[c] = now + (outside - reach);
+      least = std::min(least, cand_clear_[c]);
+      continue;
+    }
     // A quad is its two triangles 0-1-2 and 0-2-3 (closest_point_segment):
     // apart when both are.
     if (triangle ? triangle_beyond(xc, xs[0], xs[1], xs[2], reach)
@@ -160,11 +174,13 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
     const ClosestPoint cp = closest_point_segment(xc, xs, triangle);
     if (cp.distance >= reach) {
       cand_clear_[c] = now + (cp.distance - reach);  // clear again until the motion closes this gap
+      least = std::min(least, cand_clear_[c]);
       continue;
     }
     scratch_.push_back(cp);
     scratch_seg_.push_back(s);
   }
+  sphere_clear_[k] = least;
   if (scratch_.empty()) return false;
   order_.resize(scratch_.size());
   for (uint32_t q = 0; q < order_.size(); ++q) order_[q] = q;
@@ -184,7 +200,11 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
   std::vector<Vec3>& fext = st.fem.external_force();
   std::vector<Vec3>& mext = st.fem.external_moment();
   size_t cursor = 0;
+  // Any segment has moved at most moved_nodes_ since the last search.
+  const double moved_all = moved_everywhere_ + moved_nodes_;
   for (const uint32_t k : active_) {
+    // Every candidate still clear by the last look: the sphere is not read.
+    if (sphere_moved_[k] + moved_all < sphere_clear_[k]) continue;
     const uint32_t i = coupled_[k];
     const double r = p.radius[i];
     if (!closest_candidates(k, p.x[i], r, xn)) continue;

@@ -297,8 +297,13 @@ class DeSurfaceCoupling {
   std::vector<double> cand_clear_;
   std::vector<uint32_t> active_;      // positions in coupled_ with candidates, ascending
   std::vector<double> sphere_moved_;  // [coupled] sum of dt |v| since the sphere was last looked up
-  std::vector<double> seg_moved_;     // [segments] sum of dt max |v| of its nodes since the last search
-  std::vector<double> node_speed_;    // scratch [FE nodes]: |v| of the surface nodes
+  // [coupled] the least clearance of the sphere's candidates when it was
+  // last looked at (-inf: look again): while its motion and the surface's
+  // stay under it, every candidate is still clear and the step skips the
+  // sphere without reading it. Derived: reset, not saved.
+  std::vector<double> sphere_clear_;
+  std::vector<double> seg_moved_;   // [segments] sum of dt max |v| of its nodes since the last search
+  std::vector<double> node_speed_;  // scratch [FE nodes]: |v| of the surface nodes
   // Displacements every sphere or segment may have made since the last search
   // besides its velocity's (host-placed nodes, grown radii).
   double moved_everywhere_ = 0.0;
