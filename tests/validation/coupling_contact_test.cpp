@@ -145,29 +145,36 @@ TEST(CouplingContact, MomentumIsConservedThroughAnImpactOnAFreeMembrane) {
   EXPECT_LT(balance, 0.01);
 }
 
+// A rigid plate 0.1 m square, 0.1 mm thick, of 4 x 4 quads, driven up at
+// `speed` (its other degrees of freedom held); the curve goes to `loading`.
+fem::Model rising_plate(double speed, Loading& loading) {
+  fem::Model fm;
+  const int32_t mi = fm.add_material(test::rigid(1, 7850.0, 1e15, 0.3));
+  const int32_t part = fm.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
+  test::add_plate(fm, part, 0.1, 0.1, 4, 4, 1e-4);
+  fem::PrescribedMotion up;
+  up.rigid_part = part;
+  up.dof = 3;
+  up.vad = 0;
+  loading.curves.push_back(test::curve(1, {0.0, 1.0}, {speed, speed}));
+  up.curve = static_cast<int>(loading.curves.size()) - 1;
+  fm.motions.push_back(up);
+  for (int dof : {1, 2, 5, 6, 7}) {
+    fem::PrescribedMotion hold = up;
+    hold.dof = dof;
+    hold.scale = 0.0;
+    fm.motions.push_back(hold);
+  }
+  return fm;
+}
+
 TEST(CouplingContact, FastSphereNeverMissesAThinMovingShell) {
   // A rigid plate 0.1 mm thick moving up at 5 m/s, a sphere falling onto it
   // at 20 m/s: it must bounce, not tunnel, whatever BSORT says (the search
   // comes early when anything may have moved half the margin).
   for (coupling::BroadPhaseKind kind : {coupling::BroadPhaseKind::FclTree, coupling::BroadPhaseKind::Grid}) {
-    fem::Model fm;
-    const int32_t mi = fm.add_material(test::rigid(1, 7850.0, 1e15, 0.3));
-    const int32_t part = fm.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
-    test::add_plate(fm, part, 0.1, 0.1, 4, 4, 1e-4);
-    fem::PrescribedMotion up;
-    up.rigid_part = part;
-    up.dof = 3;
-    up.vad = 0;
     Loading fem_loading;
-    fem_loading.curves.push_back(test::curve(1, {0.0, 1.0}, {5.0, 5.0}));
-    up.curve = 0;
-    fm.motions.push_back(up);
-    for (int dof : {1, 2, 5, 6, 7}) {
-      fem::PrescribedMotion hold = up;
-      hold.dof = dof;
-      hold.scale = 0.0;
-      fm.motions.push_back(hold);
-    }
+    fem::Model fm = rising_plate(5.0, fem_loading);
     // Stiff enough that the contact stops it within a fraction of its radius
     // (kn = NORMK k r = 8e5 N/m: 0.1 mm at 25 m/s), with 15 steps per contact.
     Model m = sphere_model(1e11);
@@ -193,18 +200,8 @@ TEST(CouplingContact, AMovingSurfaceIsSearchedAgainEveryBsortSteps) {
   // 1000 steps of 1e-6 s: its bound is reset by a search every BSORT = 100
   // steps all the same (a still plate is not: the test above).
   for (coupling::BroadPhaseKind kind : {coupling::BroadPhaseKind::FclTree, coupling::BroadPhaseKind::Grid}) {
-    fem::Model fm;
-    const int32_t mi = fm.add_material(test::rigid(1, 7850.0, 1e15, 0.3));
-    const int32_t part = fm.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
-    test::add_plate(fm, part, 0.1, 0.1, 4, 4, 1e-4);
-    fem::PrescribedMotion up;
-    up.rigid_part = part;
-    up.dof = 3;
-    up.vad = 0;
     Loading fem_loading;
-    fem_loading.curves.push_back(test::curve(1, {0.0, 1.0}, {1e-3, 1e-3}));
-    up.curve = 0;
-    fm.motions.push_back(up);
+    fem::Model fm = rising_plate(1e-3, fem_loading);
     Model m = sphere_model(1e9);
     Particles p;
     test::add_sphere(p, m, 1, 1e-3, {0.05, 0.05, 1.2e-3});
