@@ -79,7 +79,12 @@ bool NeighbourList::insert(const Particles& p, const Domain& domain, size_t old_
   };
   auto index = [&](int cx, int cy, int cz) { return (size_t(cz) * dims[1] + cy) * dims[0] + cx; };
   // The new spheres by cell (counting sort, index order within a cell).
-  std::vector<uint32_t> start(static_cast<size_t>(cells) + 1, 0), items(n - old_n), cell_of(n - old_n);
+  // The buffers kept between insertions (a source inserts every few steps).
+  InsertBuffers& buf = insert_buffers_;
+  std::vector<uint32_t>&start = buf.start, &items = buf.items, &cell_of = buf.cell_of;
+  start.assign(static_cast<size_t>(cells) + 1, 0);
+  items.resize(n - old_n);
+  cell_of.resize(n - old_n);
   for (size_t a = old_n; a < n; ++a) {
     const Vec3& x = p.x[a];
     cell_of[a - old_n] = static_cast<uint32_t>(index(coord(x.x, 0), coord(x.y, 1), coord(x.z, 2)));
@@ -87,16 +92,16 @@ bool NeighbourList::insert(const Particles& p, const Domain& domain, size_t old_
   }
   for (size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   {
-    std::vector<uint32_t> next(start.begin(), start.end() - 1);
+    std::vector<uint32_t>& next = buf.next;
+    next.assign(start.begin(), start.end() - 1);
     for (size_t a = old_n; a < n; ++a) items[next[cell_of[a - old_n]]++] = static_cast<uint32_t>(a);
   }
   // Every sphere near them against the new spheres of its 27 cells: each
   // pair with an old sphere once, each pair of new spheres from its lower
   // index. (owner, partner) in the order found.
-  struct Added {
-    uint32_t owner, partner;
-  };
-  std::vector<Added> added;
+  using Added = InsertBuffers::Added;
+  std::vector<Added>& added = buf.added;
+  added.clear();
   for (size_t j = 0; j < n; ++j) {
     const Vec3 xj = j < old_n ? x_built[j] : p.x[j];
     if (xj.x < lo.x || xj.x > hi.x || xj.y < lo.y || xj.y > hi.y || xj.z < lo.z || xj.z > hi.z) continue;
@@ -126,7 +131,8 @@ bool NeighbourList::insert(const Particles& p, const Domain& domain, size_t old_
   std::stable_sort(added.begin(), added.end(),
                    [](const Added& x, const Added& y) { return x.owner < y.owner; });
   // The rows spread: each owner's old pairs, then its new ones.
-  std::vector<uint32_t> to(n + 1, 0);
+  std::vector<uint32_t>& to = buf.to;
+  to.assign(n + 1, 0);
   {
     size_t q = 0, total = 0;
     for (size_t i = 0; i < n; ++i) {

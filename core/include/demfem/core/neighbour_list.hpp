@@ -148,6 +148,16 @@ class NeighbourList {
     ~ScratchPtr();
   };
   ScratchPtr scratch_;
+  // What insert() works in, kept between insertions (neighbour_insert.cpp);
+  // not part of the list's state.
+  struct InsertBuffers {
+    struct Added {
+      uint32_t owner, partner;
+    };
+    std::vector<uint32_t> start, items, cell_of, next, to;
+    std::vector<Added> added;
+  };
+  InsertBuffers insert_buffers_;
 };
 
 // Reference O(n^2) search: every owned pair within r_i + r_j + range, with
