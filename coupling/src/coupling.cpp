@@ -405,8 +405,8 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
     // an anchored rigid part: a hopper's wall, a box's floor) never needs
     // it: its candidates hold until a sphere moves, and a sphere that moves
     // is looked up alone.
-    const bool periodic = steps_since_search_ >= def_.bsort && moved_nodes_ > 0.0;
-    if (searches_ == 0 || order_changed || periodic || moved_nodes_ + moved_spheres_ > 0.5 * margin_) {
+    const bool bsort_due = steps_since_search_ >= def_.bsort && moved_nodes_ > 0.0;
+    if (searches_ == 0 || order_changed || bsort_due || moved_nodes_ + moved_spheres_ > 0.5 * margin_) {
       search(p, fem);
     } else {
       add_local_motion(p, fem, dt, vn2 == 0.0);
