@@ -40,6 +40,7 @@ struct Batch {
   double lever_i[kBatch], lever_j[kBatch];               // r - d/2 (tangential, for the torques)
   // gathered from the spheres and the list for the arithmetic loops
   double rsum[kBatch], rprod[kBatch], rmin[kBatch], im_sum[kBatch];
+  double excess[kBatch];                      // overlap - kDeepOverlap r_min (the blow-up guard's)
   double wx[kBatch], wy[kBatch], wz[kBatch];  // lever_i w_i + lever_j w_j
   double sx[kBatch], sy[kBatch], sz[kBatch];  // the spring xi
   double mu[kBatch];
@@ -173,7 +174,7 @@ struct HertzBatch {
       b.nz[q] = nz;
       const double overlap = rsum - dist;
       b.overlap[q] = overlap;
-      b.rmin[q] = overlap - kDeepOverlap * b.rmin[q];  // the guard's excess, in place
+      b.excess[q] = overlap - kDeepOverlap * b.rmin[q];
       b.m_eff[q] = dist * rsum * inv;
       b.r_eff[q] = b.rprod[q] * dist * im_sum * inv;
       b.vn[q] = b.vrx[q] * nx + b.vry[q] * ny + b.vrz[q] * nz;
@@ -181,7 +182,7 @@ struct HertzBatch {
     // The blow-up guard's maximum in a loop of its own: a running maximum
     // would keep the loop above from being vectorized.
     double deep = st.deep;
-    for (int q = 0; q < m; ++q) deep = std::max(deep, b.rmin[q]);
+    for (int q = 0; q < m; ++q) deep = std::max(deep, b.excess[q]);
     st.deep = deep;
   }
 

@@ -78,10 +78,10 @@ bool NeighbourList::insert(const Particles& p, const Domain& domain, size_t old_
         std::clamp(std::floor((x - lo[k]) / cell), 0.0, static_cast<double>(dims[k] - 1)));
   };
   auto index = [&](int cx, int cy, int cz) { return (size_t(cz) * dims[1] + cy) * dims[0] + cx; };
-  // The new spheres by cell (counting sort, index order within a cell).
   // The buffers kept between insertions (a source inserts every few steps).
   InsertBuffers& buf = insert_buffers_;
   std::vector<uint32_t>&start = buf.start, &items = buf.items, &cell_of = buf.cell_of;
+  // The new spheres by cell (counting sort, index order within a cell).
   start.assign(static_cast<size_t>(cells) + 1, 0);
   items.resize(n - old_n);
   cell_of.resize(n - old_n);
