@@ -81,6 +81,8 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   node_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) node_inv_mass_[i] = fem.free_inverse_mass(i);
   node_speed_.assign(fem.nodes(), 0.0);
+  surface_heavy_ = true;
+  for (uint32_t a : surface_nodes_) surface_heavy_ = surface_heavy_ && node_inv_mass_[a] == 0.0;
   contact_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) contact_inv_mass_[i] = fem.contact_inverse_mass(i);
   // The contact models: the sphere's material against the segment's, with
@@ -393,6 +395,11 @@ Status DeSurfaceCoupling::update_candidates(Simulation& dem, const fem::Structur
     const std::vector<Vec3>& vel = fem.velocities();
     for (uint32_t a : surface_nodes_) vn2 = std::max(vn2, norm2(vel[a]));
     moved_nodes_ += dt * std::sqrt(vn2);
+    surface_still_ = vn2 == 0.0;
+    if (surface_still_) {
+      const std::vector<Vec3>& spin = fem.angular_velocities();
+      for (uint32_t a : surface_nodes_) surface_still_ = surface_still_ && norm2(spin[a]) == 0.0;
+    }
     ++steps_since_search_;
     // A segment left out of a sphere's candidates was a margin away when
     // the sphere was last looked up: the list holds while the sphere's own

@@ -20,28 +20,36 @@ const double kSamePatchCos = std::cos(15.0 * 3.14159265358979323846 / 180.0);
 // History goes to the new contact whose normal is within 45 degrees of the
 // old one (a sphere rolling from one segment to its neighbour keeps its spring).
 const double kHistoryCos = std::cos(45.0 * 3.14159265358979323846 / 180.0);
+// A gap bound from triangle_gap_bound carries the rounding of its roots and
+// products: the clearance it gives is shortened by this fraction of the reach.
+constexpr double kBoundRounding = 1e-9;
 
 double curve_at(const Loading& l, int curve, double t) { return l.curve_value(curve, t, 0.0); }
 
-// True when the point xc is at least `reach` from the triangle a-b-c, by
-// cheap tests before the exact closest point: its plane further than reach,
-// or the point outside an edge by s (in the plane) with sqrt(h^2 + s^2)
-// past the reach (no square roots: both sides scaled by |nrm|^2 |m|^2, m the
-// edge's in-plane outward normal times |nrm| |e|). False: maybe within.
-bool triangle_beyond(const Vec3& xc, const Vec3& a, const Vec3& b, const Vec3& c, double reach) {
+// A lower bound of the distance from the point xc to the triangle a-b-c
+// less `reach`, when cheap tests before the exact closest point show the
+// triangle beyond the reach: its plane further than reach, or the point
+// outside an edge by s (in the plane) with sqrt(h^2 + s^2) past the reach
+// (the tests without square roots: both sides scaled by |nrm|^2 |m|^2, m the
+// edge's in-plane outward normal times |nrm| |e|; the roots only for the
+// bound of a triangle found beyond). 0 when the tests cannot tell (maybe
+// within reach).
+double triangle_gap_bound(const Vec3& xc, const Vec3& a, const Vec3& b, const Vec3& c, double reach) {
   const Vec3 nrm = cross(b - a, c - a);
   const double nn = norm2(nrm);
   const double height = dot(xc - a, nrm);  // |nrm| times the height
-  if (height * height >= reach * reach * nn) return true;
+  if (height * height >= reach * reach * nn) return std::fabs(height) / std::sqrt(nn) - reach;
   const double in_plane2 = reach * reach * nn - height * height;  // (reach^2 - h^2) |nrm|^2
   const Vec3* v[3] = {&a, &b, &c};
   for (int e = 0; e < 3; ++e) {
     const Vec3& p0 = *v[e];
     const Vec3 m = cross(*v[(e + 1) % 3] - p0, nrm);  // outward for a right-handed triangle
     const double sd = dot(xc - p0, m);                // s |m|
-    if (sd > 0.0 && sd * sd * nn >= in_plane2 * norm2(m)) return true;
+    const double mm = norm2(m);
+    if (sd > 0.0 && sd * sd * nn >= in_plane2 * mm)
+      return std::sqrt(height * height / nn + sd * sd / mm) - reach;
   }
-  return false;
+  return 0.0;
 }
 
 }  // namespace
@@ -166,11 +174,16 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
       continue;
     }
     // A quad is its two triangles 0-1-2 and 0-2-3 (closest_point_segment):
-    // apart when both are.
-    if (triangle ? triangle_beyond(xc, xs[0], xs[1], xs[2], reach)
-                 : triangle_beyond(xc, xs[0], xs[1], xs[2], reach) &&
-                       triangle_beyond(xc, xs[0], xs[2], xs[3], reach))
+    // apart when both are. Apart, the candidate is clear until the motion
+    // closes the bound of its gap (less a rounding margin).
+    double beyond = triangle_gap_bound(xc, xs[0], xs[1], xs[2], reach);
+    if (!triangle && beyond > 0.0)
+      beyond = std::min(beyond, triangle_gap_bound(xc, xs[0], xs[2], xs[3], reach));
+    if (beyond > 0.0) {
+      cand_clear_[c] = now + (beyond - kBoundRounding * reach);
+      least = std::min(least, cand_clear_[c]);
       continue;
+    }
     const ClosestPoint cp = closest_point_segment(xc, xs, triangle);
     if (cp.distance >= reach) {
       cand_clear_[c] = now + (cp.distance - reach);  // clear again until the motion closes this gap
@@ -200,11 +213,36 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
   std::vector<Vec3>& fext = st.fem.external_force();
   std::vector<Vec3>& mext = st.fem.external_moment();
   size_t cursor = 0;
+  const bool still = surface_still_;
   // Any segment has moved at most moved_nodes_ since the last search.
   const double moved_all = moved_everywhere_ + moved_nodes_;
+  // The spheres to look at: those whose candidates may no longer all be
+  // clear by the last look (the others are not read). Listed first without
+  // a branch (which of them moves is a coin toss), so that the loop below
+  // can ask for the next ones' data before it needs them: the spheres it
+  // reads are scattered over the DEM's arrays, each a wait on memory.
+  visit_.resize(active_.size());
+  size_t visits = 0;
   for (const uint32_t k : active_) {
-    // Every candidate still clear by the last look: the sphere is not read.
-    if (sphere_moved_[k] + moved_all < sphere_clear_[k]) continue;
+    visit_[visits] = k;
+    visits += !(sphere_moved_[k] + moved_all < sphere_clear_[k]);
+  }
+  constexpr size_t kAhead = 4;
+  const auto ask = [&](uint32_t k) {
+    const uint32_t i = coupled_[k];
+    __builtin_prefetch(&p.x[i]);
+    __builtin_prefetch(&p.v[i]);
+    __builtin_prefetch(&p.w[i]);
+    __builtin_prefetch(&p.f[i], 1);
+    __builtin_prefetch(&p.t[i], 1);
+    __builtin_prefetch(&p.radius[i]);
+    __builtin_prefetch(&p.inv_mass[i]);
+    __builtin_prefetch(&p.id[i]);
+  };
+  for (size_t v = 0; v < std::min(visits, kAhead); ++v) ask(visit_[v]);
+  for (size_t v = 0; v < visits; ++v) {
+    const uint32_t k = visit_[v];
+    if (v + kAhead < visits) ask(visit_[v + kAhead]);
     const uint32_t i = coupled_[k];
     const double r = p.radius[i];
     if (!closest_candidates(k, p.x[i], r, xn)) continue;
@@ -227,17 +265,19 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       const double lever = cp.distance - h;  // centre to the surface the sphere touches
       // The surface's velocity at the point.
       Vec3 v_surface;
-      for (int c = 0; c < nodes; ++c)
-        v_surface +=
-            cp.weight[static_cast<size_t>(c)] * vnode[static_cast<size_t>(nd[static_cast<size_t>(c)])];
+      if (!still)
+        for (int c = 0; c < nodes; ++c)
+          v_surface +=
+              cp.weight[static_cast<size_t>(c)] * vnode[static_cast<size_t>(nd[static_cast<size_t>(c)])];
       // The dashpots see the reduced mass of the sphere and the surface at the
       // point (1/m_s = sum of w^2 / m over its free nodes): sized by the
       // sphere alone they overdamp light membrane nodes past the explicit
       // limit. A rigid or fixed surface is infinitely heavy.
       double inv_surface = 0.0;
-      for (int c = 0; c < nodes; ++c)
-        inv_surface += cp.weight[static_cast<size_t>(c)] * cp.weight[static_cast<size_t>(c)] *
-                       node_inv_mass_[static_cast<size_t>(nd[static_cast<size_t>(c)])];
+      if (!surface_heavy_)
+        for (int c = 0; c < nodes; ++c)
+          inv_surface += cp.weight[static_cast<size_t>(c)] * cp.weight[static_cast<size_t>(c)] *
+                         node_inv_mass_[static_cast<size_t>(nd[static_cast<size_t>(c)])];
       const ContactResult res = contact_law<L>(
           p, i, {n, overlap, lever, v_surface, inv_surface, seg_part_[s]}, st.belt, st.dt, h0, h1);
       const Vec3& force = res.force;
@@ -246,17 +286,22 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       // point; the moment the mid-plane point misses (the thickness offset of
       // the friction force, the rolling resistance) goes to the nodes' moments.
       const Vec3 moment = -(h * cross(n, force - fn * n) + res.t_roll);
+      Reaction& reaction = reactions_.emplace_back();
+      reaction.nodes = static_cast<uint32_t>(nodes);
+      reaction.force = force;
+      reaction.moment = moment;
       for (int c = 0; c < nodes; ++c) {
         const size_t node = static_cast<size_t>(nd[static_cast<size_t>(c)]);
         const double w = cp.weight[static_cast<size_t>(c)];
         fext[node] -= w * force;
         mext[node] += w * moment;
-        st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
-        reactions_.push_back({static_cast<uint32_t>(node), -w * force, w * moment});
+        if (!still) st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
+        reaction.node[c] = static_cast<uint32_t>(node);
+        reaction.weight[c] = w;
       }
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
-      point_contacts_.push_back({i, force, -lever * n});
+      if (record_points_) point_contacts_.push_back({i, force, -lever * n});
       part_force_[static_cast<size_t>(surface_of_part_[static_cast<size_t>(seg_part_[s])])].force -= force;
       next_history_.push_back({k, id, n, res.shear, res.roll, res.vn});
       note_overlap(id, seg_part_[s], overlap, r);
@@ -301,10 +346,15 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       fext[sr.node] -= res.force;
       mext[sr.node] += moment;
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
-      reactions_.push_back({static_cast<uint32_t>(sr.node), -res.force, moment});
+      Reaction& reaction = reactions_.emplace_back();
+      reaction.nodes = 1;
+      reaction.node[0] = static_cast<uint32_t>(sr.node);
+      reaction.weight[0] = 1.0;  // -1 times the force: its negation, exactly
+      reaction.force = res.force;
+      reaction.moment = moment;
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
-      point_contacts_.push_back({i, res.force, c.point - p.x[i]});
+      if (record_points_) point_contacts_.push_back({i, res.force, c.point - p.x[i]});
       on_part.force -= res.force;
       next_history_.push_back({k, id, c.normal, res.shear, res.roll, res.vn});
       note_overlap(id, sr.part, c.depth, r);
@@ -331,7 +381,12 @@ void DeSurfaceCoupling::count_first_half_work(const fem::Structure& fem, double 
     const std::vector<Vec3>& v = fem.velocities();
     const std::vector<Vec3>& w = fem.angular_velocities();
     double power = 0.0;
-    for (const Reaction& r : reactions_) power += dot(r.force, v[r.node]) + dot(r.moment, w[r.node]);
+    for (const Reaction& r : reactions_)
+      for (uint32_t c = 0; c < r.nodes; ++c) {
+        const double wc = r.weight[c];
+        // (the products as the contact put them on the node: the same bits)
+        power += dot(-wc * r.force, v[r.node[c]]) + dot(wc * r.moment, w[r.node[c]]);
+      }
     work_on_surface_ += 0.5 * dt * power;
     belt_work_ += 0.5 * dt * belt_power_;
   }

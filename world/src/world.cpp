@@ -297,7 +297,10 @@ Status World::step_once(bool energy) {
   // the energies changes no force: the steps stay the same bits).
   energy = energy || (steps() + 1) % kEnergyCheckSteps == 0;
   const Wall::time_point t1 = Wall::now();
-  const Status sd = sim_->step(energy, measure_due_next());
+  // The contacts' forces are kept only for a step that a measurement or the
+  // growth reads.
+  const bool record = measure_due_next();
+  const Status sd = sim_->step(energy, record);
   if (sd != Status::Ok) return fail(sd, sim_->last_error());
   const Wall::time_point t2 = Wall::now();
   phase_.dem += seconds(t1, t2);
@@ -310,7 +313,9 @@ Status World::step_once(bool energy) {
   const Wall::time_point t3 = Wall::now();
   phase_.fe += seconds(t2, t3);
   for (coupling::DeSurfaceCoupling& c : couplings_) {
+    c.record_point_contacts(record || growing_);
     const Status s = c.add_forces(*sim_, *fem_);
+    c.record_point_contacts(true);  // any other call (a host's) keeps them
     if (s != Status::Ok) return fail(s, c.last_error());
   }
   const Wall::time_point t4 = Wall::now();

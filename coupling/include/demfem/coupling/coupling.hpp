@@ -74,6 +74,9 @@ class DeSurfaceCoupling {
   // The contacts of the last call as the spheres feel them (the force on
   // the sphere, the contact point less its centre): for measurements.
   const std::vector<PointContact>& point_contacts() const { return point_contacts_; }
+  // Whether the calls from now on keep point_contacts() (default: yes). A
+  // World that measures only at its output times turns it off between them.
+  void record_point_contacts(bool on) { record_points_ = on; }
   // For the World's energy balance: the elastic energy of the contacts'
   // springs in the last call; the work the contact forces have done on the
   // structure since the start (both half steps of each force, as the
@@ -141,6 +144,8 @@ class DeSurfaceCoupling {
     archive_member(a, "history/vn", history_, &History::vn);
     a("contacts", contacts_);
     archive_member(a, "reactions/node", reactions_, &Reaction::node);
+    archive_member(a, "reactions/weight", reactions_, &Reaction::weight);
+    archive_member(a, "reactions/nodes", reactions_, &Reaction::nodes);
     archive_member(a, "reactions/force", reactions_, &Reaction::force);
     archive_member(a, "reactions/moment", reactions_, &Reaction::moment);
     a("reactions_fem_step", reactions_fem_step_);
@@ -199,10 +204,16 @@ class DeSurfaceCoupling {
     double power = 0.0;  // of the forces put on the structure, for its energy balance
     double belt_power = 0.0;
   };
-  // A force and moment put on an FE node, kept to the next call for the
-  // first half step of its work (with the velocities of the step after).
+  // The reaction of one contact on the FE nodes, kept to the next call for
+  // the first half step of its work (with the velocities of the step
+  // after): on node[c], c < nodes, the force -weight[c] force and the
+  // moment weight[c] moment (a segment's 3 or 4 nodes by the contact
+  // point's weights; a rigid shape's one node, weight 1). One record per
+  // contact, not per node: the forces are shared.
   struct Reaction {
-    uint32_t node;
+    uint32_t node[4];
+    double weight[4];
+    uint32_t nodes;
     Vec3 force, moment;
   };
   // The candidates of this step: carried over a reorder, searched again
@@ -296,6 +307,7 @@ class DeSurfaceCoupling {
   // or a jittering node elsewhere does not wake every candidate.
   std::vector<double> cand_clear_;
   std::vector<uint32_t> active_;      // positions in coupled_ with candidates, ascending
+  std::vector<uint32_t> visit_;       // scratch: the active spheres a step looks at, ascending
   std::vector<double> sphere_moved_;  // [coupled] sum of dt |v| since the sphere was last looked up
   // [coupled] the least clearance of the sphere's candidates when it was
   // last looked at (-inf: look again): while its motion and the surface's
@@ -304,6 +316,13 @@ class DeSurfaceCoupling {
   std::vector<double> sphere_clear_;
   std::vector<double> seg_moved_;   // [segments] sum of dt max |v| of its nodes since the last search
   std::vector<double> node_speed_;  // scratch [FE nodes]: |v| of the surface nodes
+  // Every surface node at rest this step (no velocity, no spin: a fixed or
+  // anchored surface): the contacts skip the surface's velocity at the
+  // point and the power of the reactions, both exactly zero. Every surface
+  // node infinitely heavy (rigid or fixed): they skip its inverse mass at
+  // the point, zero too. Derived each step / from the model: not saved.
+  bool surface_still_ = false;
+  bool surface_heavy_ = false;
   // Displacements every sphere or segment may have made since the last search
   // besides its velocity's (host-placed nodes, grown radii).
   double moved_everywhere_ = 0.0;
@@ -336,6 +355,7 @@ class DeSurfaceCoupling {
   int64_t contacts_ = 0;
   std::vector<Reaction> reactions_;  // of the last call
   std::vector<PointContact> point_contacts_;
+  bool record_points_ = true;
   int64_t reactions_fem_step_ = -1;  // Structure::steps() at the last call
   double elastic_energy_ = 0.0, work_on_surface_ = 0.0, belt_work_ = 0.0, belt_power_ = 0.0;
   Overlap deepest_;
