@@ -19,3 +19,9 @@ add_library(demfem::coupling ALIAS demfem_coupling)
 target_include_directories(demfem_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(demfem_coupling PUBLIC demfem::core demfem::fem PRIVATE fcl)
 demfem_warnings(demfem_coupling)
+# The square roots of the per-step displacement bounds (one per sphere and
+# node), of the distances and of the contact law: without errno (nothing here
+# reads it) each is one instruction, and the bounds' loops batch them. The
+# results are the same bits; only the branch to the library for a negative
+# argument goes.
+target_compile_options(demfem_coupling PRIVATE -fno-math-errno)

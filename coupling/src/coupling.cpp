@@ -177,7 +177,13 @@ void DeSurfaceCoupling::list_active() {
 
 void DeSurfaceCoupling::add_local_motion(const Particles& p, const fem::Structure& fem, double dt,
                                          bool surface_still) {
-  for (size_t k = 0; k < coupled_.size(); ++k) sphere_moved_[k] += dt * norm(p.v[coupled_[k]]);
+  double* __restrict moved = sphere_moved_.data();
+  const Vec3* __restrict v = p.v.data();
+  if (coupled_.size() == p.size()) {  // every sphere coupled (ascending: k is i): a loop GCC vectorizes
+    for (size_t k = 0; k < coupled_.size(); ++k) moved[k] += dt * norm(v[k]);
+  } else {
+    for (size_t k = 0; k < coupled_.size(); ++k) moved[k] += dt * norm(v[coupled_[k]]);
+  }
   if (surface_still) return;  // no node moves: no segment's bound grows
   // A segment's points are convex combinations of its nodes: none moves
   // further than its fastest node.
