@@ -81,8 +81,11 @@ DeSurfaceCoupling::DeSurfaceCoupling(CouplingDefinition def, Simulation& dem, co
   node_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) node_inv_mass_[i] = fem.free_inverse_mass(i);
   node_speed_.assign(fem.nodes(), 0.0);
-  surface_heavy_ = true;
-  for (uint32_t a : surface_nodes_) surface_heavy_ = surface_heavy_ && node_inv_mass_[a] == 0.0;
+  surface_heavy_ = surface_anchored_ = true;
+  for (uint32_t a : surface_nodes_) {
+    surface_heavy_ = surface_heavy_ && node_inv_mass_[a] == 0.0;
+    surface_anchored_ = surface_anchored_ && fem.node_anchored(a);
+  }
   contact_inv_mass_.resize(fem.nodes());
   for (size_t i = 0; i < fem.nodes(); ++i) contact_inv_mass_[i] = fem.contact_inverse_mass(i);
   // The contact models: the sphere's material against the segment's, with

@@ -195,12 +195,18 @@ bool DeSurfaceCoupling::closest_candidates(size_t k, const Vec3& xc, double r, c
   }
   sphere_clear_[k] = least;
   if (scratch_.empty()) return false;
-  order_.resize(scratch_.size());
-  for (uint32_t q = 0; q < order_.size(); ++q) order_[q] = q;
-  std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+  // Nearest first (ties by segment: a total order, as the segments are
+  // distinct). One to three points as a rule: an insertion sort.
+  const auto before = [&](uint32_t a, uint32_t b) {
     return scratch_[a].distance < scratch_[b].distance ||
            (scratch_[a].distance == scratch_[b].distance && scratch_seg_[a] < scratch_seg_[b]);
-  });
+  };
+  order_.resize(scratch_.size());
+  for (uint32_t q = 0; q < order_.size(); ++q) {
+    uint32_t at = q;
+    for (; at > 0 && before(q, order_[at - 1]); --at) order_[at] = order_[at - 1];
+    order_[at] = q;
+  }
   return true;
 }
 
@@ -286,10 +292,16 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       // point; the moment the mid-plane point misses (the thickness offset of
       // the friction force, the rolling resistance) goes to the nodes' moments.
       const Vec3 moment = -(h * cross(n, force - fn * n) + res.t_roll);
-      Reaction& reaction = reactions_.emplace_back();
+      // Kept for the work of the next call, unless the surface never moves.
+      // Filled member by member (a value-initialised record is a string
+      // store the size of the record, per contact); the unused fourth
+      // node of a triangle zeroed, so that a checkpoint's bytes are the same.
+      Reaction reaction;
       reaction.nodes = static_cast<uint32_t>(nodes);
       reaction.force = force;
       reaction.moment = moment;
+      reaction.node[3] = 0;
+      reaction.weight[3] = 0.0;
       for (int c = 0; c < nodes; ++c) {
         const size_t node = static_cast<size_t>(nd[static_cast<size_t>(c)]);
         const double w = cp.weight[static_cast<size_t>(c)];
@@ -299,6 +311,7 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
         reaction.node[c] = static_cast<uint32_t>(node);
         reaction.weight[c] = w;
       }
+      if (!surface_anchored_) reactions_.push_back(reaction);
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
       if (record_points_) point_contacts_.push_back({i, force, -lever * n});
@@ -346,12 +359,13 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       fext[sr.node] -= res.force;
       mext[sr.node] += moment;
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
-      Reaction& reaction = reactions_.emplace_back();
+      Reaction reaction{};
       reaction.nodes = 1;
       reaction.node[0] = static_cast<uint32_t>(sr.node);
       reaction.weight[0] = 1.0;  // -1 times the force: its negation, exactly
       reaction.force = res.force;
       reaction.moment = moment;
+      if (!surface_anchored_) reactions_.push_back(reaction);
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
       if (record_points_) point_contacts_.push_back({i, res.force, c.point - p.x[i]});

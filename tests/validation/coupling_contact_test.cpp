@@ -258,5 +258,72 @@ TEST(CouplingContact, AFastSphereIsLookedUpAloneAndStillBounces) {
   }
 }
 
+// A rigid plate of 4 x 4 quads, 1 mm thick, held still either by its
+// constraints (CMO = 1, CON1 = CON2 = 7: anchored, the step and the coupling
+// skip it) or by prescribed motions of speed 0 in all six components (not
+// anchored: its reactions are kept and their work counted, all zero).
+bool same_bits(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+fem::Model held_plate(bool anchored, Loading& loading) {
+  fem::Model fm;
+  fem::Material mat = test::rigid(1, 7850.0, 1e15, 0.3);
+  if (anchored) {
+    mat.cmo = 1;
+    mat.con1 = 7;
+    mat.con2 = 7;
+  }
+  const int32_t part = fm.add_part(test::part(1, fm.add_material(mat), fem::Formulation::BelytschkoTsay));
+  test::add_plate(fm, part, 0.1, 0.1, 4, 4, 2.0 * kPlateHalfThickness);
+  if (!anchored) {
+    loading.curves.push_back(test::curve(1, {0.0, 1.0}, {0.0, 0.0}));
+    for (int dof : {1, 2, 3, 5, 6, 7}) {
+      fem::PrescribedMotion hold;
+      hold.rigid_part = part;
+      hold.dof = dof;
+      hold.vad = 0;
+      hold.curve = 0;
+      fm.motions.push_back(hold);
+    }
+  }
+  return fm;
+}
+
+TEST(CouplingContact, AnAnchoredSurfaceGivesTheBitsOfOneHeldByPrescribedMotion) {
+  // A sphere thrown onto the plate (it bounces, then slides and rolls with
+  // friction) across a shared edge: on the anchored plate the coupling keeps
+  // no reactions and skips the surface's velocity, inverse mass and power;
+  // on the held one it computes them (all zero). The spheres' states and the
+  // forces on the plate must be the same bits step by step.
+  auto run_on = [](bool anchored) {
+    Loading fem_loading;
+    fem::Model fm = held_plate(anchored, fem_loading);
+    Model m = sphere_model(1e9);
+    Loading dem_loading;
+    dem_loading.body_loads.push_back({2, -1, kG});
+    Particles p;
+    test::add_sphere(p, m, 1, 1e-3, {0.04, 0.055, 1.6e-3}, {0.4, 0.05, -0.05});
+    CouplingDefinition def;
+    def.frics = 0.4;
+    def.damp = 0.2;
+    return CoupledRun(std::move(m), std::move(p), std::move(fm), def, 1e-6, coupling::BroadPhaseKind::FclTree,
+                      std::move(dem_loading), std::move(fem_loading));
+  };
+  CoupledRun anchored = run_on(true), held = run_on(false);
+  int touching = 0;
+  for (int k = 0; k < 40000; ++k) {
+    ASSERT_EQ(anchored.step(), Status::Ok);
+    ASSERT_EQ(held.step(), Status::Ok);
+    const Particles &a = anchored.dem->particles(), &b = held.dem->particles();
+    ASSERT_TRUE(same_bits(a.x[0], b.x[0]) && same_bits(a.v[0], b.v[0]) && same_bits(a.w[0], b.w[0]))
+        << "step " << k;
+    ASSERT_TRUE(same_bits(anchored.surface_force(), held.surface_force())) << "step " << k;
+    touching += anchored.coupling->contacts() > 0;
+  }
+  EXPECT_GT(touching, 20000) << "the sphere rests and slides on the plate most of the run";
+  EXPECT_GT(anchored.dem->particles().x[0].x, 0.05) << "it crossed the plate's middle (a shared edge)";
+  EXPECT_EQ(anchored.coupling->work_on_surface(), 0.0);
+  EXPECT_EQ(held.coupling->work_on_surface(), 0.0);
+}
+
 }  // namespace
 }  // namespace demfem

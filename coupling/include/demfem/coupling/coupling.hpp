@@ -323,6 +323,9 @@ class DeSurfaceCoupling {
   // the point, zero too. Derived each step / from the model: not saved.
   bool surface_still_ = false;
   bool surface_heavy_ = false;
+  // Every surface node anchored (Structure::node_anchored): the surface never
+  // moves, its reactions never do work, and none is kept for the next call.
+  bool surface_anchored_ = false;
   // Displacements every sphere or segment may have made since the last search
   // besides its velocity's (host-placed nodes, grown radii).
   double moved_everywhere_ = 0.0;

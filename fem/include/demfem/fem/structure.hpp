@@ -90,6 +90,12 @@ class Structure {
   double free_inverse_mass(size_t node) const {
     return body_of_node_[node] >= 0 || (fixed_[node] & 7u) == 7u ? 0.0 : inv_mass_[node];
   }
+  // A node of a rigid body held in all six components and driven by no
+  // prescribed motion (a hopper's wall): it never moves, and a force on it
+  // does no work.
+  bool node_anchored(size_t node) const {
+    return body_of_node_[node] >= 0 && body_anchored_[static_cast<size_t>(body_of_node_[node])];
+  }
   // For the stable step of contacts on the node: free_inverse_mass, and for a
   // node of a rigid body a bound on what a force there moves (1/M + d^2/I_min).
   double contact_inverse_mass(size_t node) const {
