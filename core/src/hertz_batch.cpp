@@ -135,6 +135,14 @@ struct HertzBatch {
   void flush() {
     const int m = b.size;
     if (m == 0) return;
+    // The springs of the batch's contacts: read and written by the
+    // tangential stage, after the geometry and the normal law, by which time
+    // they have arrived (the list's springs do not fit the cache of a large
+    // packing, and their slots skip the pairs apart).
+    if constexpr (Tangential) {
+      Vec3* shear = nl.shear.data();
+      for (int q = 0; q < m; ++q) __builtin_prefetch(&shear[b.k[q]], 1);
+    }
     geometry(m);
     normal(m);
     if constexpr (Tangential) tangential(m);
