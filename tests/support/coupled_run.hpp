@@ -67,11 +67,7 @@ constexpr double kPlateHalfThickness = 0.5e-3;
 inline fem::Model fixed_rigid_plate(double side, int nx, double tilt = 0.0, bool triangles = false,
                                     double thickness = 2.0 * kPlateHalfThickness) {
   fem::Model m;
-  fem::Material mat = rigid(1, 7850.0, 1e15, 0.3);
-  mat.cmo = 1;
-  mat.con1 = 7;
-  mat.con2 = 7;
-  const int32_t mi = m.add_material(mat);
+  const int32_t mi = m.add_material(held_rigid(1, 7850.0, 1e15, 0.3));
   const int32_t part = m.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
   const Grid g = add_plate(m, part, side, side, nx, nx, thickness);
   if (triangles) {

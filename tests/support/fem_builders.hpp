@@ -125,6 +125,17 @@ inline fem::Material rigid(int64_t id, double density, double youngs = 2e11, dou
   return mat;
 }
 
+// A rigid material held in all six components by its own constraints (CMO =
+// 1, CON1 = CON2 = 7): a part of it is anchored (never moves) unless a
+// prescribed motion drives it.
+inline fem::Material held_rigid(int64_t id, double density, double youngs = 2e11, double poisson = 0.3) {
+  fem::Material mat = rigid(id, density, youngs, poisson);
+  mat.cmo = 1;
+  mat.con1 = 7;
+  mat.con2 = 7;
+  return mat;
+}
+
 inline fem::Part part(int64_t id, int32_t material, fem::Formulation f, int nip = 2) {
   fem::Part p;
   p.id = id;

@@ -266,12 +266,8 @@ bool same_bits(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y &
 
 fem::Model held_plate(bool anchored, Loading& loading) {
   fem::Model fm;
-  fem::Material mat = test::rigid(1, 7850.0, 1e15, 0.3);
-  if (anchored) {
-    mat.cmo = 1;
-    mat.con1 = 7;
-    mat.con2 = 7;
-  }
+  const fem::Material mat =
+      anchored ? test::held_rigid(1, 7850.0, 1e15, 0.3) : test::rigid(1, 7850.0, 1e15, 0.3);
   const int32_t part = fm.add_part(test::part(1, fm.add_material(mat), fem::Formulation::BelytschkoTsay));
   test::add_plate(fm, part, 0.1, 0.1, 4, 4, 2.0 * kPlateHalfThickness);
   if (!anchored) {

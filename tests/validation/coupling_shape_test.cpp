@@ -22,13 +22,8 @@ constexpr double kG = 9.81;
 // length 0.2) under z = 0. Fixed (CON1 = CON2 = 7) or free.
 fem::Model rigid_part_with_shape(fem::RigidShape::Kind kind, bool fixed) {
   fem::Model m;
-  fem::Material mat = test::rigid(1, 7850.0, 1e15, 0.3);
-  if (fixed) {
-    mat.cmo = 1;
-    mat.con1 = 7;
-    mat.con2 = 7;
-  }
-  const int32_t mi = m.add_material(mat);
+  const int32_t mi =
+      m.add_material(fixed ? test::held_rigid(1, 7850.0, 1e15, 0.3) : test::rigid(1, 7850.0, 1e15, 0.3));
   const int32_t part = m.add_part(test::part(1, mi, fem::Formulation::BelytschkoTsay));
   test::add_box(m, part, 0.2, 2, 1e-3, {-0.1, -0.1, -0.2});
   fem::RigidShape sh;
