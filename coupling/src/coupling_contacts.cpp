@@ -292,26 +292,26 @@ void DeSurfaceCoupling::segment_contacts(Step& st) {
       // point; the moment the mid-plane point misses (the thickness offset of
       // the friction force, the rolling resistance) goes to the nodes' moments.
       const Vec3 moment = -(h * cross(n, force - fn * n) + res.t_roll);
-      // Kept for the work of the next call, unless the surface never moves.
-      // Filled member by member (a value-initialised record is a string
-      // store the size of the record, per contact); the unused fourth
-      // node of a triangle zeroed, so that a checkpoint's bytes are the same.
-      Reaction reaction;
-      reaction.nodes = static_cast<uint32_t>(nodes);
-      reaction.force = force;
-      reaction.moment = moment;
-      reaction.node[3] = 0;
-      reaction.weight[3] = 0.0;
       for (int c = 0; c < nodes; ++c) {
         const size_t node = static_cast<size_t>(nd[static_cast<size_t>(c)]);
         const double w = cp.weight[static_cast<size_t>(c)];
         fext[node] -= w * force;
         mext[node] += w * moment;
         if (!still) st.power -= w * (dot(force, vnode[node]) - dot(moment, wnode[node]));
-        reaction.node[c] = static_cast<uint32_t>(node);
-        reaction.weight[c] = w;
       }
-      if (!surface_anchored_) reactions_.push_back(reaction);
+      // Kept for the work of the next call, unless the surface never moves
+      // (a triangle's unused fourth node and weight 0: a checkpoint's bytes
+      // do not depend on what the memory held).
+      if (!surface_anchored_) {
+        const bool quad = nodes == 4;
+        reactions_.push_back(
+            {.node = {static_cast<uint32_t>(nd[0]), static_cast<uint32_t>(nd[1]),
+                      static_cast<uint32_t>(nd[2]), quad ? static_cast<uint32_t>(nd[3]) : 0u},
+             .weight = {cp.weight[0], cp.weight[1], cp.weight[2], quad ? cp.weight[3] : 0.0},
+             .nodes = static_cast<uint32_t>(nodes),
+             .force = force,
+             .moment = moment});
+      }
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
       if (record_points_) point_contacts_.push_back({i, force, -lever * n});
@@ -359,13 +359,13 @@ void DeSurfaceCoupling::shape_contacts(Step& st) {
       fext[sr.node] -= res.force;
       mext[sr.node] += moment;
       st.power -= dot(res.force, v_surface) + dot(res.t_roll, wb);
-      Reaction reaction{};
-      reaction.nodes = 1;
-      reaction.node[0] = static_cast<uint32_t>(sr.node);
-      reaction.weight[0] = 1.0;  // -1 times the force: its negation, exactly
-      reaction.force = res.force;
-      reaction.moment = moment;
-      if (!surface_anchored_) reactions_.push_back(reaction);
+      // (weight 1: -1 times the force is its negation, exactly)
+      if (!surface_anchored_)
+        reactions_.push_back({.node = {static_cast<uint32_t>(sr.node), 0, 0, 0},
+                              .weight = {1.0, 0.0, 0.0, 0.0},
+                              .nodes = 1,
+                              .force = res.force,
+                              .moment = moment});
       elastic_energy_ += res.energy;
       st.belt_power += res.belt_power;
       if (record_points_) point_contacts_.push_back({i, res.force, c.point - p.x[i]});
