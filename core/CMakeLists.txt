@@ -7,7 +7,7 @@ add_library(demfem_core
   src/neighbour_insert.cpp
   src/wall_contacts.cpp
   src/forces.cpp
-  src/hertz_batch.cpp
+  src/pair_batch.cpp
   src/time_step.cpp
   src/overlaps.cpp
   src/simulation.cpp

@@ -315,7 +315,7 @@ ForceStats pair_kernel_of(const ContactParameters& cp, Particles& p, NeighbourLi
 
 ForceStats pair_forces(const ContactParameters& cp, Particles& p, NeighbourList& nl, double dt, bool energy,
                        Vec3* record) {
-  if (hertz_batch_applies(cp, nl)) return hertz_batch_forces(cp, p, nl, dt, energy, record);
+  if (batch_applies(cp, nl)) return batch_pair_forces(cp, p, nl, dt, energy, record);
   return general_pair_forces(cp, p, nl, dt, energy, record);
 }
 

@@ -24,7 +24,7 @@ inline void rotate_into_plane(Vec3& spring, const Vec3& n) {
 }
 
 // The steps of the law, each a function of its own so that a batched kernel
-// can run them one loop at a time (core/src/hertz_batch.cpp) with the same
+// can run them one loop at a time (core/src/pair_batch.cpp) with the same
 // arithmetic as tangential_force below.
 // 1. The spring advanced by the slip and kept in the tangent plane.
 inline void advance_spring(Vec3& xi, const Vec3& n, const Vec3& vt, double dt) {

@@ -1,11 +1,12 @@
-// Checks core/src/hertz_batch.cpp: the batched Hertz kernel gives what the
-// general kernel of forces.cpp gives (forces, torques, springs, contact
-// flags, recorded pair forces, counts, elastic energy, the deep-overlap
-// guard) on random polydisperse packings of one and of two parts, with and
-// without friction, through steps that open and close contacts (so springs
-// are created, carried and forgotten), over batches of every fill. The
-// general kernel has its own tests against the laws' reference values
-// (law_*_test.cpp, simulation_test.cpp).
+// Checks core/src/pair_batch.cpp: the batched kernel gives what the general
+// kernel of forces.cpp gives (forces, torques, springs, the linear dashpot's
+// history, contact flags, recorded pair forces, counts, elastic energy, the
+// deep-overlap guard) on random polydisperse packings of one and of two
+// parts, for both normal laws, with and without friction and rolling,
+// through steps that open and close contacts (so springs are created,
+// carried and forgotten, and linear contacts get their exit impulses), over
+// batches of every fill. The general kernel has its own tests against the
+// laws' reference values (law_*_test.cpp, simulation_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,6 +25,8 @@ struct Case {
   double fric;
   int spheres;
   bool periodic = false;  // along x and y (pairs across the sides)
+  NormalLaw law = NormalLaw::Hertz;
+  double fricr = 0.0;  // rolling
 };
 
 // Spheres of radius 1 mm +- 30 % scattered in a cube so that many overlap
@@ -44,11 +47,15 @@ Particles random_packing(const Model& m, int count, std::mt19937& rng) {
   return p;
 }
 
-Model hertz_model(const Case& c) {
+Model batch_model(const Case& c) {
   Model m = test::one_material(2500.0, 1e7, 0.3);
-  m.de.law = NormalLaw::Hertz;
+  m.de.law = c.law;
   m.de.cor = 0.5;
+  m.de.ndamp = 0.4;  // the linear law's
+  m.de.tdamp = 0.3;
+  m.de.normk = 0.05;
   m.de.fric = c.fric;
+  m.de.fricr = c.fricr;
   if (c.parts == 2) {
     m.materials.push_back({2, 7800.0, 2e8, 0.25});
     Part q;
@@ -59,7 +66,9 @@ Model hertz_model(const Case& c) {
     pair.part_i = 0;
     pair.part_j = 1;
     pair.cor = 0.3;
+    pair.ndamp = 0.2;
     if (c.fric > 0.0) pair.fric = 0.8;
+    if (c.fricr > 0.0) pair.fricr = 0.3;
     m.pairs.push_back(pair);
   }
   return m;
@@ -79,13 +88,14 @@ void expect_same(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const c
           << what << " [" << i << "][" << k << "] at step " << step << ": " << a[i][k] << " vs " << b[i][k];
 }
 
-class HertzBatch : public ::testing::TestWithParam<Case> {};
+class PairBatch : public ::testing::TestWithParam<Case> {};
 
-TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
+TEST_P(PairBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
   const Case c = GetParam();
-  const Model m = hertz_model(c);
+  const Model m = batch_model(c);
   const ContactParameters cp = ContactParameters::from(m);
-  ASSERT_TRUE(hertz_batch_applies(cp, NeighbourList{}));
+  ASSERT_TRUE(batch_applies(cp, NeighbourList{}));
+  ASSERT_EQ(cp.options.rolling, c.fricr > 0.0);
   std::mt19937 rng(7u + static_cast<unsigned>(c.spheres) + static_cast<unsigned>(10 * c.fric));
   Particles pa = random_packing(m, c.spheres, rng);
   Domain domain;
@@ -98,6 +108,8 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
   }
   NeighbourList la;
   la.skin = 2e-4;
+  la.history.rolling = cp.options.rolling;
+  la.history.normal_velocity = c.law == NormalLaw::Linear;
   la.build(pa, domain, {});
   if (c.periodic) {
     int across = 0;
@@ -108,6 +120,7 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
   NeighbourList lb = la;
   const double dt = 2e-6;
   int64_t contacts = 0, forgotten = 0;
+  double rolled = 0.0;  // the largest rolling spring
   for (int step = 0; step < 40; ++step) {
     const bool energy = step % 3 == 0, record = step % 2 == 1;
     std::vector<Vec3> ra(la.pairs()), rb(lb.pairs());
@@ -117,7 +130,7 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
     }
     const std::vector<uint8_t> before = la.touching;
     const ForceStats sa = general_pair_forces(cp, pa, la, dt, energy, record ? ra.data() : nullptr);
-    const ForceStats sb = hertz_batch_forces(cp, pb, lb, dt, energy, record ? rb.data() : nullptr);
+    const ForceStats sb = batch_pair_forces(cp, pb, lb, dt, energy, record ? rb.data() : nullptr);
     ASSERT_EQ(sa.contacts, sb.contacts) << "step " << step;
     EXPECT_EQ(sa.deep, sb.deep) << "step " << step;
     EXPECT_NEAR(sa.elastic_energy, sb.elastic_energy, 1e-13 * std::fabs(sa.elastic_energy))
@@ -126,8 +139,14 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
     expect_same(pa.f, pb.f, "force", step);
     expect_same(pa.t, pb.t, "torque", step);
     expect_same(la.shear, lb.shear, "spring", step);
+    expect_same(la.roll, lb.roll, "rolling spring", step);
+    for (const Vec3& s : la.roll) rolled = std::max(rolled, norm(s));
+    ASSERT_EQ(la.vn_prev.size(), lb.vn_prev.size());
+    for (size_t k = 0; k < la.vn_prev.size(); ++k)
+      ASSERT_EQ(la.vn_prev[k], lb.vn_prev[k]) << "the dashpot's history [" << k << "] at step " << step;
     if (record) expect_same(ra, rb, "recorded pair force", step);
     contacts += sa.contacts;
+    // (a linear contact's first step apart adds its exit impulse)
     for (size_t k = 0; k < before.size(); ++k) forgotten += before[k] && !la.touching[k];
     // Both move alike (from the first's forces) and the contacts open and close.
     for (size_t i = 0; i < pa.size(); ++i) {
@@ -145,44 +164,53 @@ TEST_P(HertzBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
     EXPECT_GT(contacts / 40, 2 * 64);  // several batches a step
   }
   EXPECT_GT(forgotten, 0);
+  if (c.fricr > 0.0) {
+    EXPECT_GT(rolled, 0.0) << "rolling springs carried";
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Packings, HertzBatch,
-                         ::testing::Values(Case{1, 0.5, 300}, Case{1, 0.0, 300}, Case{2, 0.5, 400},
-                                           Case{2, 0.0, 150}, Case{1, 0.5, 20}, Case{1, 0.5, 300, true},
-                                           Case{2, 0.5, 200, true}),
-                         [](const ::testing::TestParamInfo<Case>& i) {
-                           return "parts" + std::to_string(i.param.parts) +
-                                  (i.param.fric > 0.0 ? "_friction_" : "_frictionless_") +
-                                  std::to_string(i.param.spheres) + (i.param.periodic ? "_periodic" : "");
-                         });
+constexpr NormalLaw kLinear = NormalLaw::Linear;
+INSTANTIATE_TEST_SUITE_P(
+    Packings, PairBatch,
+    ::testing::Values(Case{1, 0.5, 300}, Case{1, 0.0, 300}, Case{2, 0.5, 400}, Case{2, 0.0, 150},
+                      Case{1, 0.5, 20}, Case{1, 0.5, 300, true}, Case{2, 0.5, 200, true},
+                      Case{1, 0.5, 300, false, NormalLaw::Hertz, 0.1}, Case{1, 0.5, 300, false, kLinear},
+                      Case{1, 0.0, 300, false, kLinear}, Case{1, 0.5, 300, false, kLinear, 0.05},
+                      Case{2, 0.5, 400, false, kLinear, 0.05}, Case{2, 0.0, 150, false, kLinear, 0.1},
+                      Case{1, 0.5, 20, false, kLinear, 0.05}, Case{2, 0.5, 200, true, kLinear, 0.05}),
+    [](const ::testing::TestParamInfo<Case>& i) {
+      return std::string(i.param.law == kLinear ? "linear_" : "hertz_") + "parts" +
+             std::to_string(i.param.parts) + (i.param.fric > 0.0 ? "_friction" : "_frictionless") +
+             (i.param.fricr > 0.0 ? "_rolling_" : "_") + std::to_string(i.param.spheres) +
+             (i.param.periodic ? "_periodic" : "");
+    });
 
-TEST(HertzBatch, RunsOnNoSpheres) {
-  const Model m = hertz_model({2, 0.5, 0});
+TEST(PairBatch, RunsOnNoSpheres) {
+  const Model m = batch_model({2, 0.5, 0});
   const ContactParameters cp = ContactParameters::from(m);
   Particles p;
   NeighbourList nl;
   nl.build(p, m.domain, {});
-  const ForceStats st = hertz_batch_forces(cp, p, nl, 1e-6, true, nullptr);
+  const ForceStats st = batch_pair_forces(cp, p, nl, 1e-6, true, nullptr);
   EXPECT_EQ(st.contacts, 0);
   EXPECT_EQ(st.elastic_energy, 0.0);
 }
 
-TEST(HertzBatch, LeavesRollingTwistingCohesionAndTheLinearLawToTheGeneralKernel) {
-  Model m = hertz_model({1, 0.5, 1});
-  EXPECT_TRUE(hertz_batch_applies(ContactParameters::from(m), NeighbourList{}));
+TEST(PairBatch, LeavesTwistingAndCohesionToTheGeneralKernel) {
+  Model m = batch_model({1, 0.5, 1});
+  EXPECT_TRUE(batch_applies(ContactParameters::from(m), NeighbourList{}));
   Model rolling = m;
   rolling.de.fricr = 0.1;
-  EXPECT_FALSE(hertz_batch_applies(ContactParameters::from(rolling), NeighbourList{}));
+  EXPECT_TRUE(batch_applies(ContactParameters::from(rolling), NeighbourList{}));
+  Model linear = rolling;
+  linear.de.law = NormalLaw::Linear;
+  EXPECT_TRUE(batch_applies(ContactParameters::from(linear), NeighbourList{}));
   Model twisting = m;
   twisting.de.frict = 0.1;
-  EXPECT_FALSE(hertz_batch_applies(ContactParameters::from(twisting), NeighbourList{}));
-  Model linear = m;
-  linear.de.law = NormalLaw::Linear;
-  EXPECT_FALSE(hertz_batch_applies(ContactParameters::from(linear), NeighbourList{}));
+  EXPECT_FALSE(batch_applies(ContactParameters::from(twisting), NeighbourList{}));
   NeighbourList bridged;
   bridged.extra_range = 1e-4;
-  EXPECT_FALSE(hertz_batch_applies(ContactParameters::from(m), bridged));
+  EXPECT_FALSE(batch_applies(ContactParameters::from(m), bridged));
 }
 
 }  // namespace
