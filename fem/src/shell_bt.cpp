@@ -208,8 +208,8 @@ struct HourglassRates {
 }  // namespace
 
 ShellBlock::ShellBlock(ElementBlock elements, const Material& material, ShellSectionParams section,
-                       HourglassControl hourglass, const Vec3* x0)
-    : e_(std::move(elements)), mat_(material), sec_(section), hg_(hourglass) {
+                       HourglassControl hourglass, const Vec3* x0, BulkViscosity bulk_viscosity)
+    : e_(std::move(elements)), mat_(material), sec_(section), hg_(hourglass), bulk_(bulk_viscosity) {
   const size_t m = e_.size();
   if (e_.node.size() != m || e_.thickness.size() != m)
     throw Error(Status::InvalidInput, "shell block of part " + std::to_string(e_.part) +
@@ -244,6 +244,8 @@ ShellBlock::ShellBlock(ElementBlock elements, const Material& material, ShellSec
               "hourglass type IHQ = " + std::to_string(hg_.ihq) +
                   " is not one of 0-3 (viscous) or 4-5 (stiffness) for Belytschko-Tsay shells");
     if (!(hg_.qm >= 0.0) || !std::isfinite(hg_.qm)) invalid(e_, 0, "hourglass coefficient QM must be >= 0");
+    if (const FieldCheck bad = bulk_.check())
+      invalid(e_, 0, "bulk viscosity (*CONTROL_BULK_VISCOSITY) " + bad->field + " " + bad->rule);
   }
   nip_ = std::clamp(sec_.nip, 1, kMaxNip);
   stiffness_hg_ = hg_.ihq >= 4;
@@ -259,6 +261,7 @@ ShellBlock::ShellBlock(ElementBlock elements, const Material& material, ShellSec
   g_ = E / (2.0 * (1.0 + nu));
   kg_ = sec_.shear_factor * g_;
   wave_speed_ = std::sqrt(E / (mat_.density * (1.0 - nu * nu)));
+  volumetric_ = (1.0 - 2.0 * nu) / (1.0 - nu);
 
   area0_.assign(m, 0.0);
   rot_ratio_.assign(m, 0.0);
@@ -370,7 +373,10 @@ double ShellBlock::stable_time_step(const Vec3* x) const {
     const double len = (tri ? 1.0 : 0.5) * two_area / std::sqrt(side);
     lmin = std::min(lmin, len);
   }
-  return lmin / wave_speed_;
+  // The linear bulk viscosity damps the highest mode by the fraction Q2:
+  // the central difference's limit 2 / w becomes (2 / w) (sqrt(1 + Q2^2) - Q2).
+  const double viscous = bulk_.shells ? bulk_.q2 + std::sqrt(bulk_.q2 * bulk_.q2 + 1.0) : 1.0;
+  return lmin / (wave_speed_ * viscous);
 }
 
 bool ShellBlock::add_forces(const Vec3* x, const Vec3* v, const Vec3* w, double dt, Vec3* f, Vec3* m,
@@ -450,7 +456,19 @@ bool ShellBlock::add_forces(const Vec3* x, const Vec3* v, const Vec3* w, double 
     const double dmx_dt = dmx * dt, dmy_dt = dmy * dt, dmxy_dt = dmxy * dt;
     const Resultants res = through_thickness(st, nip, zeta_, weight_, t, c11, c12, g,
                                              {dmx_dt, dmy_dt, dmxy_dt, kx * dt, ky * dt, kxy * dt});
-    const double nx = res.nx, ny = res.ny, nxy = res.nxy, mx = res.mx, my = res.my, mxy = res.mxy;
+    double nx = res.nx, ny = res.ny;
+    const double nxy = res.nxy, mx = res.mx, my = res.my, mxy = res.mxy;
+    if (bulk_.shells) {
+      // Bulk viscosity while the element's volume shrinks: a pressure on the
+      // in-plane resultants, not kept in the stresses (a rate's force).
+      const double rate = (dmx + dmy) * volumetric_;
+      if (rate < 0.0) {
+        const double l = std::sqrt(0.5 * two_area);
+        const double q = mat_.density * l * (bulk_.q1 * l * rate * rate - bulk_.q2 * wave_speed_ * rate);
+        nx -= q * t;
+        ny -= q * t;
+      }
+    }
     const double txz = tail[kShear] + kg * gxz * dt;
     const double tyz = tail[kShear + 1] + kg * gyz * dt;
     tail[kShear] = txz;

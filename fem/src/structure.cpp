@@ -105,7 +105,7 @@ Structure::Structure(Model model, Loading loading, double tssfac)
       membranes_.back().lump_mass(mass_.data());
     } else {
       block_kernel_.emplace_back(1, shells_.size());
-      shells_.emplace_back(block, mat, part.section, part.hourglass, x_.data());
+      shells_.emplace_back(block, mat, part.section, part.hourglass, x_.data(), model_.bulk_viscosity);
       shells_.back().lump_mass(mass_.data(), rot_inertia_.data());
     }
   }

@@ -450,6 +450,7 @@ void FemKeywords::Build::constraints_and_loads() {
     out.damping.value = d.value;
   }
   out.subcycle = k.subcycle_;
+  out.bulk_viscosity = k.bulk_viscosity_;
 }
 
 // In this order, later ones winning: *INITIAL_VELOCITY, *INITIAL_VELOCITY_NODE,

@@ -58,6 +58,7 @@ const Layout kDamping = {{"LCID", 10}, {"VALDMP", 10}, {"STX", 10}, {"STY", 10},
                          {"STZ", 10},  {"SRX", 10},    {"SRY", 10}, {"SRZ", 10}};
 
 const Layout kSubcycle = {{"K", 10}, {"L", 10}};
+const Layout kBulkViscosity = {{"Q1", 10}, {"Q2", 10}, {"TYPE", 10}, {"BTYPE", 10}, {"TSTYPE", 10}};
 
 bool valid_dof(int64_t dof) { return (dof >= 1 && dof <= 3) || (dof >= 5 && dof <= 7); }
 
@@ -123,6 +124,7 @@ bool FemKeywords::read(const KeywordBlock& b) {
       {"INITIAL_VELOCITY_GENERATION", [](F& k, const KeywordBlock& kb) { k.generation(kb); }},
       {"DAMPING_GLOBAL", [](F& k, const KeywordBlock& kb) { k.damping(kb); }},
       {"CONTROL_SUBCYCLE", [](F& k, const KeywordBlock& kb) { k.subcycle(kb); }},
+      {"CONTROL_BULK_VISCOSITY", [](F& k, const KeywordBlock& kb) { k.bulk_viscosity(kb); }},
       {"DEMFEM_RIGID_SHAPE", [](F& k, const KeywordBlock& kb) { k.rigid_shape(kb); }},
       {"DEMFEM_SURFACE_STL", [](F& k, const KeywordBlock& kb) { k.surface_stl(kb); }},
   };
@@ -624,6 +626,34 @@ void FemKeywords::subcycle(const KeywordBlock& b) {
          "field L (the rigid bodies' ratio) is not supported; leave it blank: rigid bodies, shells and "
          "contacts act every step, only membranes are subcycled");
   check(w, subcycle_.check());
+}
+
+// *CONTROL_BULK_VISCOSITY: Q1, Q2 (blank: 1.5, 0.06) and TYPE. demfem has no
+// solid elements: TYPE 1 or -1 (solids) is read and acts on nothing; TYPE
+// -2 puts the standard bulk viscosity on the Belytschko-Tsay shells too, as
+// LS-DYNA does (fem::BulkViscosity, whose rule the values pass).
+void FemKeywords::bulk_viscosity(const KeywordBlock& b) {
+  if (bulk_viscosity_given_) fail(at(b, b.line), "*CONTROL_BULK_VISCOSITY is given twice");
+  bulk_viscosity_given_ = true;
+  if (b.cards.empty()) return;
+  if (b.cards.size() > 1) fail(at(b, b.cards[1].line), "unexpected extra card");
+  const Where w = at(b, b.cards[0].line);
+  const CardFields f(b.cards[0], kBulkViscosity, w);
+  const double q1 = f.real(0, 0.0), q2 = f.real(1, 0.0);
+  bulk_viscosity_.q1 = q1 == 0.0 ? 1.5 : q1;  // 0 or blank: the default, as LS-DYNA reads it
+  bulk_viscosity_.q2 = q2 == 0.0 ? 0.06 : q2;
+  const int64_t type = f.integer(2, 1);
+  if (type != 1 && type != -1 && type != -2 && type != 0)
+    fail(w, "field TYPE must be 1 or -1 (solids: demfem has none) or -2 (solids and shells), not " +
+                std::to_string(type));
+  bulk_viscosity_.shells = type == -2;
+  if (type != -2)
+    warn(w, "TYPE " + std::to_string(type == 0 ? 1 : type) +
+                " puts bulk viscosity on solid elements, which demfem has none of: no effect (TYPE -2: on "
+                "the shells)");
+  if (f.integer(3, 0) != 0 || f.integer(4, 0) != 0)
+    warn(w, "fields BTYPE and TSTYPE are ignored (demfem has no beams or thick shells)");
+  check(w, bulk_viscosity_.check());
 }
 
 }  // namespace demfem::io

@@ -216,6 +216,7 @@ class FemKeywords : public KeywordFamily {
   void generation(const KeywordBlock& b);
   void damping(const KeywordBlock& b);
   void subcycle(const KeywordBlock& b);
+  void bulk_viscosity(const KeywordBlock& b);
   void rigid_shape(const KeywordBlock& b);
   void surface_stl(const KeywordBlock& b);
   // The bytes of the STL file `path` (resolved): a restart's served copy,
@@ -240,6 +241,8 @@ class FemKeywords : public KeywordFamily {
   std::vector<DampingCard> dampings_;
   fem::Subcycle subcycle_;
   bool subcycle_given_ = false;
+  fem::BulkViscosity bulk_viscosity_;
+  bool bulk_viscosity_given_ = false;
   std::vector<ShapeCard> shapes_;
   std::vector<StlSurface> stl_surfaces_;
   std::vector<std::string> warnings_;

@@ -106,7 +106,7 @@ struct Mat3 {
   }
 };
 
-Mat3 rotation(Vec3 axis, double angle) {
+[[maybe_unused]] Mat3 rotation(Vec3 axis, double angle) {
   axis *= 1.0 / norm(axis);
   const double c = std::cos(angle), s = std::sin(angle), C = 1.0 - c;
   const double x = axis.x, y = axis.y, z = axis.z;
@@ -174,7 +174,7 @@ constexpr int32_t kCentre = 4;
 
 // Membrane patch: a uniform in-plane velocity gradient L (the plane z = 0
 // carried by the rotation q) over one step, x = x0 + dt L x0, v = L x0.
-void membrane_patch(const std::vector<std::array<int32_t, 4>>& elements, const Mat3& q) {
+[[maybe_unused]] void membrane_patch(const std::vector<std::array<int32_t, 4>>& elements, const Mat3& q) {
   Nodes n(patch_nodes());
   for (Vec3& p : n.x0) p = q * p;
   Mat3 l2;  // in-plane gradient [1/s]

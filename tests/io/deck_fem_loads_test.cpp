@@ -203,6 +203,32 @@ TEST(DeckFem, ControlSubcycle) {
   EXPECT_TRUE(contains(error_of(lines), "unexpected extra card")) << error_of(lines);
 }
 
+TEST(DeckFem, ControlBulkViscosity) {
+  const fem::BulkViscosity none = parse(with({})).fem.bulk_viscosity;
+  EXPECT_FALSE(none.shells);  // none: shells have no bulk viscosity, as LS-DYNA's TYPE 1
+  const world::WorldModel shells = parse(with({"*CONTROL_BULK_VISCOSITY", ",,-2"}));
+  EXPECT_TRUE(shells.fem.bulk_viscosity.shells);
+  EXPECT_EQ(shells.fem.bulk_viscosity.q1, 1.5);  // blank: LS-DYNA's defaults
+  EXPECT_EQ(shells.fem.bulk_viscosity.q2, 0.06);
+  EXPECT_TRUE(shells.warnings.empty());
+  const world::WorldModel own = parse(with({"*CONTROL_BULK_VISCOSITY", "1.2,0.1,-2"}));
+  EXPECT_EQ(own.fem.bulk_viscosity.q1, 1.2);
+  EXPECT_EQ(own.fem.bulk_viscosity.q2, 0.1);
+  // TYPE 1 is LS-DYNA's solids-only viscosity: read, no effect, said so.
+  const world::WorldModel solids = parse(with({"*CONTROL_BULK_VISCOSITY", "1.5,0.06,1"}));
+  EXPECT_FALSE(solids.fem.bulk_viscosity.shells);
+  ASSERT_EQ(solids.warnings.size(), 1u);
+  EXPECT_TRUE(contains(solids.warnings[0], "TYPE 1")) << solids.warnings[0];
+  Lines lines = with({"*CONTROL_BULK_VISCOSITY", "-1.5,0.06,-2"});
+  std::string msg = error_of(lines);
+  EXPECT_TRUE(contains(msg, at(lines, "-1.5,0.06,-2", "CONTROL_BULK_VISCOSITY"))) << msg;
+  EXPECT_TRUE(contains(msg, "field Q1 must be a finite number >= 0")) << msg;
+  lines = with({"*CONTROL_BULK_VISCOSITY", "1.5,0.06,3"});
+  EXPECT_TRUE(contains(error_of(lines), "field TYPE must be 1 or -1")) << error_of(lines);
+  lines = with({"*CONTROL_BULK_VISCOSITY", ",,-2", "*CONTROL_BULK_VISCOSITY", ",,-2"});
+  EXPECT_TRUE(contains(error_of(lines), "*CONTROL_BULK_VISCOSITY is given twice")) << error_of(lines);
+}
+
 // --- initial velocities ---------------------------------------------------------------
 
 TEST(DeckFem, InitialVelocityOfASetAllNodesAndExemptions) {

@@ -109,6 +109,30 @@ inline void add_box(fem::Model& m, int32_t part, double a, int n, double thickne
   });
 }
 
+// A pipe of radius r (to the mid-surface) along z from z0 to z0 + length:
+// nt quads around, nz along, normals outward. Returns the node rings,
+// ring[k][a] the node at height z0 + k length / nz and angle 2 pi a / nt.
+inline std::vector<std::vector<int32_t>> add_pipe(fem::Model& m, int32_t part, double r, double length,
+                                                  int nt, int nz, double thickness, double z0 = 0.0) {
+  std::vector<std::vector<int32_t>> ring(static_cast<size_t>(nz + 1));
+  for (int k = 0; k <= nz; ++k)
+    for (int a = 0; a < nt; ++a) {
+      const double phi = 2.0 * 3.14159265358979323846 * a / nt;
+      ring[static_cast<size_t>(k)].push_back(m.add_node(
+          static_cast<int64_t>(m.nodes()) + 1, {r * std::cos(phi), r * std::sin(phi), z0 + length * k / nz}));
+    }
+  int64_t eid = 1;
+  for (const fem::ElementBlock& b : m.blocks) eid += static_cast<int64_t>(b.size());
+  for (int k = 0; k < nz; ++k)
+    for (int a = 0; a < nt; ++a) {
+      const std::vector<int32_t>& lo = ring[static_cast<size_t>(k)];
+      const std::vector<int32_t>& hi = ring[static_cast<size_t>(k + 1)];
+      const size_t a0 = static_cast<size_t>(a), a1 = static_cast<size_t>((a + 1) % nt);
+      m.add_shell(eid++, part, {lo[a0], lo[a1], hi[a1], hi[a0]}, thickness);
+    }
+  return ring;
+}
+
 inline fem::Material elastic(int64_t id, double density, double youngs, double poisson) {
   fem::Material mat;
   mat.id = id;

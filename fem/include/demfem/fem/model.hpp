@@ -140,6 +140,7 @@ struct Model {
   std::vector<RigidShape> shapes;
   GlobalDamping damping;
   Subcycle subcycle;
+  BulkViscosity bulk_viscosity;  // *CONTROL_BULK_VISCOSITY (shells with TYPE = -2)
 
   // Building by calls (tests, the C API later).
   int32_t add_node(int64_t id, const Vec3& x, const Vec3& v = {});

@@ -28,9 +28,11 @@
 // energy is W_int = -integral of internal_power dt (Structure uses the
 // trapezoid of the forces before and after the step). hourglass_power is the
 // part of internal_power that the hourglass forces contribute.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
+#include "demfem/base/rules.hpp"
 #include "demfem/base/vec3.hpp"
 #include "demfem/fem/element_block.hpp"
 #include "demfem/fem/material.hpp"
@@ -64,6 +66,29 @@ struct HourglassControl {
   double qm = 0.1;
 };
 
+// *CONTROL_BULK_VISCOSITY with TYPE = -2 (LS-DYNA's standard bulk
+// viscosity, extended to shells): while an element's volume shrinks, a
+// pressure q = rho l (Q1 l ev^2 - Q2 c ev) on its in-plane stresses, ev the
+// volumetric strain rate of the plane-stress layer ((1 - 2 nu) / (1 - nu)
+// times the in-plane trace), l = sqrt(A), c the plate wave speed. It damps
+// the ringing a lumped mesh gives behind a steep front (a hammer's blow on a
+// pile head: +6.6 % at the front without it, +1.4 % with the defaults,
+// tests/validation/pile_wave_test.cpp). Its work counts as internal energy.
+// The stable step shrinks by Q2 + sqrt(Q2^2 + 1) (the linear term; the
+// quadratic one grows with the compression rate, which the step, set at the
+// start, cannot know: a blow whose velocity jump across an element is a few
+// per cent of c adds under 10 %, inside TSSFAC's margin).
+struct BulkViscosity {
+  bool shells = false;  // TYPE = -2
+  double q1 = 1.5;      // quadratic coefficient
+  double q2 = 0.06;     // linear coefficient
+  FieldCheck check() const {
+    if (!(q1 >= 0.0) || !std::isfinite(q1)) return FieldError{"Q1", "must be a finite number >= 0"};
+    if (!(q2 >= 0.0) || !std::isfinite(q2)) return FieldError{"Q2", "must be a finite number >= 0"};
+    return std::nullopt;
+  }
+};
+
 struct ShellSectionParams {
   int nip = 2;                    // points through the thickness, 1..10
   double shear_factor = 5.0 / 6;  // SHRF
@@ -79,7 +104,7 @@ class ShellBlock {
   // PR outside (-1, 0.5), NIP outside 1..10, SHRF <= 0, IHQ outside 0..5 or
   // QM < 0.
   ShellBlock(ElementBlock elements, const Material& material, ShellSectionParams section,
-             HourglassControl hourglass, const Vec3* x0);
+             HourglassControl hourglass, const Vec3* x0, BulkViscosity bulk_viscosity = {});
 
   // Adds each element's mass rho t A to its nodes (equal shares) and a
   // rotational inertia to each node large enough that the rotational
@@ -98,7 +123,8 @@ class ShellBlock {
   void lump_mass(double* mass, double* rotational_inertia) const;
   // min over elements of L / c (L as in MembraneBlock::stable_time_step:
   // LS-DYNA's ISDO = 0, A / longest side for a quad, 2 A / longest side for a
-  // triangle, at the positions x), c the plate wave speed. No safety factor.
+  // triangle, at the positions x), c the plate wave speed; with bulk
+  // viscosity divided by Q2 + sqrt(Q2^2 + 1). No safety factor.
   double stable_time_step(const Vec3* x) const;
   // Adds internal nodal forces to f and moments to m, from positions x (time
   // t + dt) and the velocities v and angular velocities w at t + dt/2 (the
@@ -138,6 +164,7 @@ class ShellBlock {
   Material mat_;
   ShellSectionParams sec_;
   HourglassControl hg_;
+  BulkViscosity bulk_;
   // Implementation state. Constants of the block:
   int nip_ = 0;
   bool stiffness_hg_ = true;                           // IHQ 4, 5
@@ -145,6 +172,7 @@ class ShellBlock {
   double weight_[10] = {};                             // their weights, summing to 1 (times t)
   double c11_ = 0.0, c12_ = 0.0, g_ = 0.0, kg_ = 0.0;  // plane stress, G, SHRF G
   double wave_speed_ = 0.0;                            // plate wave speed
+  double volumetric_ = 0.0;                            // (1 - 2 nu) / (1 - nu): volume rate / in-plane trace
   // Per element: initial area, I_node / m_node of lump_mass, the viscous
   // hourglass coefficient (QM rho c t sqrt(A0) / 4).
   std::vector<double> area0_, rot_ratio_, hg_visc_;
