@@ -12,6 +12,7 @@ add_library(demfem_fem
   src/structure.cpp
   src/structure_subcycle.cpp
   src/enclosed_volume.cpp
+  src/discrete.cpp
 )
 add_library(demfem::fem ALIAS demfem_fem)
 target_include_directories(demfem_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

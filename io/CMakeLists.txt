@@ -5,6 +5,7 @@ add_library(demfem_io
   src/run_keywords.cpp
   src/de_keywords.cpp
   src/fem_keywords.cpp
+  src/fem_discrete.cpp
   src/fem_build.cpp
   src/stl_reader.cpp
   src/stl_keyword.cpp

@@ -206,6 +206,18 @@ Structure::Structure(Model model, Loading loading, double tssfac)
       if (fixed_[i] & (8u << k)) w_[i][k] = 0.0;
     }
   }
+  // The discrete elements: their nodes must carry mass (of the shells or
+  // rigid bodies they join; a spring or dashpot has none).
+  discretes_ = DiscreteSet(model_.discretes, model_.discrete_materials, loading_.curves, x_);
+  for (const DiscreteElement& e : model_.discretes)
+    for (const int32_t a : {e.n1, e.n2}) {
+      const size_t i = static_cast<size_t>(a);
+      if (body_of_node_[i] < 0 && mass_[i] == 0.0 && (fixed_[i] & 7u) != 7u)
+        throw Error(Status::InvalidInput, "discrete element " + std::to_string(e.id) + ": " +
+                                              node_name(model_, i) +
+                                              " has no mass (no shell, membrane or rigid part uses it; a "
+                                              "spring or damper adds none)");
+    }
   // The first forces at dt = 0: the elements take no rate increment from
   // initial velocities before any node has moved.
   dt_ = 0.0;
@@ -219,6 +231,11 @@ double Structure::stable_time_step() const {
   double dt = std::numeric_limits<double>::infinity();
   for (const MembraneBlock& b : membranes_) dt = std::min(dt, b.stable_time_step(x_.data()));
   for (const ShellBlock& b : shells_) dt = std::min(dt, b.stable_time_step(x_.data()));
+  if (discretes_.size() > 0) {
+    std::vector<double> inverse_mass(x_.size());
+    for (size_t i = 0; i < x_.size(); ++i) inverse_mass[i] = contact_inverse_mass(i);
+    dt = std::min(dt, discretes_.stable_time_step(inverse_mass));
+  }
   return tssfac_ * dt;
 }
 
@@ -451,6 +468,11 @@ Status Structure::evaluate_forces(bool new_interval) {
   for (ShellBlock& b : shells_)
     if (!b.add_forces(x_.data(), v_.data(), w_.data(), dt_, fint_.data(), mint_.data(), totals, failure))
       return fail(Status::InvertedElement, failure.message);
+  if (const int64_t bad = discretes_.add_forces(x_.data(), v_.data(), fint_.data()); bad >= 0)
+    return fail(Status::NonFiniteState, "discrete element " +
+                                            std::to_string(model_.discretes[static_cast<size_t>(bad)].id) +
+                                            ": its force is not finite at time " + std::to_string(time_) +
+                                            " (its nodes met, or the time step is too large)");
   if (started_) work_.hourglass -= dt_ * totals.hourglass_power;
   if (subcycled) return Status::Ok;  // the folds are counted at the interval's start
   folded_points_ = totals.folded_points;

@@ -190,17 +190,29 @@ class DeckBuilder : public KeywordSink {
     throw Error(Status::InvalidInput, w.prefix() + msg);
   }
 
-  // Parts: a *SECTION_SHELL makes an FE part; the others hold spheres.
+  // Parts: a *SECTION_SHELL makes an FE part, a *SECTION_DISCRETE a part of
+  // discrete elements; the others hold spheres.
   std::vector<PartCard> sphere_parts() {
     Model& model = deck_.dem;
     for (int64_t secid : shared_.sections_)
       if (const int line = fem_.shell_section_line(secid))
         fail({fem_.shell_section_file(secid), "SECTION_SHELL", line},
              "section " + str(secid) + " is defined twice (also a *SECTION_SOLID)");
+    for (int64_t secid : shared_.sections_)
+      if (fem_.discrete_section_line(secid) != 0)
+        fail(fem_.discrete_section_where(secid),
+             "section " + str(secid) + " is defined twice (also a *SECTION_SOLID)");
     std::vector<PartCard> shell_parts;
     for (const PartCard& pc : shared_.part_cards_) {
       if (pc.secid != 0 && fem_.shell_section_line(pc.secid) != 0) {
         shell_parts.push_back(pc);
+        continue;
+      }
+      if (pc.secid != 0 && fem_.discrete_section_line(pc.secid) != 0) {
+        if (pc.inertia)
+          fail(pc.where,
+               "part " + str(pc.pid) + " is a part of discrete elements: *PART_INERTIA needs a rigid part");
+        discrete_parts_.push_back(pc);
         continue;
       }
       const std::string of_part = " of part " + str(pc.pid);
@@ -221,8 +233,8 @@ class DeckBuilder : public KeywordSink {
         fail(pc.where, "material " + str(pc.mid) + of_part + " is not defined (*MAT_ELASTIC)");
       }
       if (pc.secid != 0 && !shared_.sections_.count(pc.secid))
-        fail(pc.where,
-             "section " + str(pc.secid) + of_part + " is not defined (*SECTION_SOLID or *SECTION_SHELL)");
+        fail(pc.where, "section " + str(pc.secid) + of_part +
+                           " is not defined (*SECTION_SOLID, *SECTION_SHELL or *SECTION_DISCRETE)");
       model.parts.push_back(part);
     }
     return shell_parts;
@@ -253,7 +265,8 @@ class DeckBuilder : public KeywordSink {
                         deck_.loading.curves,
                         shared_.node_sets_,
                         shell_parts,
-                        shared_.velocity_cards_};
+                        shared_.velocity_cards_,
+                        discrete_parts_};
     fem_.build(view, deck_.fem, deck_.spheres, deck_.warnings);
     // The couplings: their spheres, FE parts and curves.
     const CouplingView couplings{nodes,
@@ -287,14 +300,15 @@ class DeckBuilder : public KeywordSink {
   std::string file_;
   world::WorldModel deck_;
   std::vector<std::string> unknown_;
-  SharedKeywords shared_;       // nodes, parts, sections, node sets, nodal velocities
-  RunKeywords run_;             // title, controls, output intervals, curves, body loads
-  DeKeywords de_;               // materials, contact laws and pairs, walls, domain, spheres
-  FemKeywords fem_;             // the FE keywords, resolved into deck_.fem by finish()
-  CouplingKeywords couplings_;  // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
-  SourceKeywords sources_;      // injections and the active region, resolved into deck_.dem
-  BondKeywords bonds_;          // *DEFINE_DE_BOND / _HBOND, resolved into deck_.dem.bonds
-  LabKeywords lab_;             // *DEMFEM_GENERATE, *DEMFEM_RADIUS_EXPANSION
+  std::vector<PartCard> discrete_parts_;  // parts whose SECID is a *SECTION_DISCRETE
+  SharedKeywords shared_;                 // nodes, parts, sections, node sets, nodal velocities
+  RunKeywords run_;                       // title, controls, output intervals, curves, body loads
+  DeKeywords de_;                         // materials, contact laws and pairs, walls, domain, spheres
+  FemKeywords fem_;                       // the FE keywords, resolved into deck_.fem by finish()
+  CouplingKeywords couplings_;            // *DEFINE_DE_TO_SURFACE_COUPLING, resolved into deck_.couplings
+  SourceKeywords sources_;                // injections and the active region, resolved into deck_.dem
+  BondKeywords bonds_;                    // *DEFINE_DE_BOND / _HBOND, resolved into deck_.dem.bonds
+  LabKeywords lab_;                       // *DEMFEM_GENERATE, *DEMFEM_RADIUS_EXPANSION
 };
 
 }  // namespace

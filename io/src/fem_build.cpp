@@ -556,6 +556,12 @@ void FemKeywords::build(const DeckView& in, fem::Model& out, Particles& spheres,
   b.elements();
   b.constraints_and_loads();
   b.velocities();
+  std::vector<int32_t> discrete_nodes;
+  for (const DiscreteCard& c : discrete_cards_) {
+    discrete_nodes.push_back(b.fe(c.n1));
+    discrete_nodes.push_back(b.fe(c.n2));
+  }
+  resolve_discretes(in, out, discrete_nodes);
   for (const ShapeCard& sc : shapes_) {
     fem::RigidShape sh = sc.shape;
     sh.part = out.part_index(sc.pid);

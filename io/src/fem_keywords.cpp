@@ -80,6 +80,7 @@ void FemKeywords::end_streamed(const KeywordBlock&) {
 
 bool FemKeywords::read(const KeywordBlock& b) {
   using F = FemKeywords;
+  using Spring = fem::DiscreteMaterial::Kind;
   static const std::vector<KeywordEntry<F>> table = {
       {"SECTION_SHELL", [](F& k, const KeywordBlock& kb) { k.section(kb, false); }},
       {"SECTION_SHELL_TITLE", [](F& k, const KeywordBlock& kb) { k.section(kb, true); }},
@@ -125,6 +126,33 @@ bool FemKeywords::read(const KeywordBlock& b) {
       {"DAMPING_GLOBAL", [](F& k, const KeywordBlock& kb) { k.damping(kb); }},
       {"CONTROL_SUBCYCLE", [](F& k, const KeywordBlock& kb) { k.subcycle(kb); }},
       {"CONTROL_BULK_VISCOSITY", [](F& k, const KeywordBlock& kb) { k.bulk_viscosity(kb); }},
+      {"SECTION_DISCRETE", [](F& k, const KeywordBlock& kb) { k.discrete_section(kb, false); }},
+      {"SECTION_DISCRETE_TITLE", [](F& k, const KeywordBlock& kb) { k.discrete_section(kb, true); }},
+      {"MAT_SPRING_ELASTIC",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::SpringElastic); }},
+      {"MAT_SPRING_ELASTIC_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::SpringElastic); }},
+      {"MAT_S01",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::SpringElastic); }},
+      {"MAT_S01_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::SpringElastic); }},
+      {"MAT_DAMPER_VISCOUS",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::DamperViscous); }},
+      {"MAT_DAMPER_VISCOUS_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::DamperViscous); }},
+      {"MAT_S02",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::DamperViscous); }},
+      {"MAT_S02_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::DamperViscous); }},
+      {"MAT_SPRING_NONLINEAR_ELASTIC",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::SpringNonlinearElastic); }},
+      {"MAT_SPRING_NONLINEAR_ELASTIC_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::SpringNonlinearElastic); }},
+      {"MAT_S04",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, false, Spring::SpringNonlinearElastic); }},
+      {"MAT_S04_TITLE",
+       [](F& k, const KeywordBlock& kb) { k.discrete_material(kb, true, Spring::SpringNonlinearElastic); }},
+      {"ELEMENT_DISCRETE", [](F& k, const KeywordBlock& kb) { k.discrete_elements(kb); }},
       {"DEMFEM_RIGID_SHAPE", [](F& k, const KeywordBlock& kb) { k.rigid_shape(kb); }},
       {"DEMFEM_SURFACE_STL", [](F& k, const KeywordBlock& kb) { k.surface_stl(kb); }},
   };
@@ -144,6 +172,11 @@ const std::string& FemKeywords::shell_section_file(int64_t secid) const {
 }
 
 std::string FemKeywords::material_keyword(int64_t mid) const {
+  for (const DiscreteMaterialCard& d : discrete_materials_)
+    if (d.m.id == mid)
+      return d.m.kind == fem::DiscreteMaterial::Kind::SpringElastic   ? "*MAT_SPRING_ELASTIC"
+             : d.m.kind == fem::DiscreteMaterial::Kind::DamperViscous ? "*MAT_DAMPER_VISCOUS"
+                                                                      : "*MAT_SPRING_NONLINEAR_ELASTIC";
   for (const MaterialCard& mc : materials_)
     if (mc.m.id == mid) switch (mc.m.kind) {
         case fem::MaterialKind::Rigid:

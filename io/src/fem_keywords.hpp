@@ -62,6 +62,7 @@ struct DeckView {
   const std::map<int64_t, std::vector<int64_t>>& node_sets;  // *SET_NODE_LIST, sorted ids
   const std::vector<PartCard>& shell_parts;                  // parts whose SECID is a *SECTION_SHELL
   const std::vector<VelocityCard>& node_velocities;          // *INITIAL_VELOCITY_NODE
+  const std::vector<PartCard>& discrete_parts;               // parts whose SECID is a *SECTION_DISCRETE
 };
 
 class FemKeywords : public KeywordFamily {
@@ -79,6 +80,9 @@ class FemKeywords : public KeywordFamily {
 
   // The line of *SECTION_SHELL `secid`, or 0 if there is none.
   int shell_section_line(int64_t secid) const;
+  // The line of *SECTION_DISCRETE `secid`, or 0, and where it is (fem_discrete.cpp).
+  int discrete_section_line(int64_t secid) const;
+  Where discrete_section_where(int64_t secid) const;
   const std::string& shell_section_file(int64_t secid) const;
   // "*MAT_RIGID" or "*MAT_VISCOELASTIC" for a material read here, else "".
   std::string material_keyword(int64_t mid) const;
@@ -217,6 +221,15 @@ class FemKeywords : public KeywordFamily {
   void damping(const KeywordBlock& b);
   void subcycle(const KeywordBlock& b);
   void bulk_viscosity(const KeywordBlock& b);
+  // *SECTION_DISCRETE, the spring and damper materials, *ELEMENT_DISCRETE
+  // (fem_discrete.cpp).
+  void discrete_section(const KeywordBlock& b, bool titled);
+  void discrete_material(const KeywordBlock& b, bool titled, fem::DiscreteMaterial::Kind kind);
+  void discrete_elements(const KeywordBlock& b);
+  // The discrete elements into `out` once its nodes are known: nodes[2 e],
+  // nodes[2 e + 1] the FE node indices of card e's N1 and N2 (-1: not an FE
+  // node).
+  void resolve_discretes(const DeckView& in, fem::Model& out, const std::vector<int32_t>& nodes);
   void rigid_shape(const KeywordBlock& b);
   void surface_stl(const KeywordBlock& b);
   // The bytes of the STL file `path` (resolved): a restart's served copy,
@@ -243,6 +256,23 @@ class FemKeywords : public KeywordFamily {
   bool subcycle_given_ = false;
   fem::BulkViscosity bulk_viscosity_;
   bool bulk_viscosity_given_ = false;
+  struct DiscreteSectionCard {
+    int64_t id;
+    Where where;
+  };
+  struct DiscreteMaterialCard {
+    fem::DiscreteMaterial m;
+    int64_t lcd = 0, lcr = 0;  // curve ids (S04)
+    Where where;
+  };
+  struct DiscreteCard {
+    int64_t eid, pid, n1, n2;
+    double scale, offset;
+    Where where;
+  };
+  std::vector<DiscreteSectionCard> discrete_sections_;
+  std::vector<DiscreteMaterialCard> discrete_materials_;
+  std::vector<DiscreteCard> discrete_cards_;
   std::vector<ShapeCard> shapes_;
   std::vector<StlSurface> stl_surfaces_;
   std::vector<std::string> warnings_;

@@ -62,31 +62,58 @@ struct Blow {
   double energy_error = 0.0;     // the largest |E(t) - E(0)| / E(0)
 };
 
-// The hammer: a rigid cap of triangles from the top ring to a node on the
-// axis, of mass M (*PART_INERTIA), moving down at v0; the pile at rest.
-Blow strike(double hammer_mass, double duration, double poisson) {
+// The hammer: a rigid cap of triangles from a ring to a node on the axis,
+// of mass M (*PART_INERTIA), moving down at v0; the pile at rest. Tied
+// (cushion 0): the ring is the pile's top ring. Else the ring lies 50 mm
+// above it, each of its nodes on the head node below through a
+// compression-only spring (*MAT_SPRING_NONLINEAR_ELASTIC) of cushion / 24:
+// the cushion, whose total stiffness is `cushion`.
+Blow strike(double hammer_mass, double duration, double poisson, double cushion = 0.0) {
   fem::Model m;
+  Loading loading;
   m.bulk_viscosity.shells = true;  // Q1 = 1.5, Q2 = 0.06
   const int32_t steel = m.add_material(test::elastic(1, kRho, kE, poisson));
   const int32_t pile = m.add_part(test::part(1, steel, Formulation::BelytschkoTsay, 2));
   const std::vector<std::vector<int32_t>> ring = test::add_pipe(m, pile, kR, kL, kAround, kAlong, kT);
   const int32_t hammer_mat = m.add_material(test::rigid(2, 7850.0));
   fem::Part cap = test::part(2, hammer_mat, Formulation::BelytschkoTsay);
+  const double lift = cushion > 0.0 ? 0.05 : 0.0;
   cap.given_inertia = true;
   cap.mass = hammer_mass;
-  cap.centre = {0.0, 0.0, kL};
+  cap.centre = {0.0, 0.0, kL + lift};
   const double i_axis = hammer_mass * kR * kR;
   cap.inertia = {Vec3{0.5 * i_axis, 0.0, 0.0}, Vec3{0.0, 0.5 * i_axis, 0.0}, Vec3{0.0, 0.0, i_axis}};
   const int32_t hammer = m.add_part(cap);
-  const int32_t centre = m.add_node(static_cast<int64_t>(m.nodes()) + 1, {0.0, 0.0, kL});
+  const int32_t centre = m.add_node(static_cast<int64_t>(m.nodes()) + 1, {0.0, 0.0, kL + lift});
   const std::vector<int32_t>& top = ring.back();
+  std::vector<int32_t> face = top;
+  if (cushion > 0.0) {
+    loading.curves.push_back(test::curve(1, {-1.0, 0.0, 1.0}, {-cushion / kAround, 0.0, 0.0}));
+    fem::DiscreteMaterial spring;
+    spring.id = 3;
+    spring.kind = fem::DiscreteMaterial::Kind::SpringNonlinearElastic;
+    spring.curve = 0;
+    m.discrete_materials.push_back(spring);
+    for (int a = 0; a < kAround; ++a) {
+      const size_t q = static_cast<size_t>(a);
+      face[q] = m.add_node(static_cast<int64_t>(m.nodes()) + 1,
+                           m.x0[static_cast<size_t>(top[q])] + Vec3{0, 0, lift});
+      fem::DiscreteElement e;
+      e.id = 200000 + a;
+      e.part_id = 3;
+      e.material = 0;
+      e.n1 = top[q];
+      e.n2 = face[q];
+      m.discretes.push_back(e);
+    }
+  }
   for (int a = 0; a < kAround; ++a) {
-    const int32_t n1 = top[static_cast<size_t>(a)], n2 = top[static_cast<size_t>((a + 1) % kAround)];
+    const int32_t n1 = face[static_cast<size_t>(a)], n2 = face[static_cast<size_t>((a + 1) % kAround)];
     m.add_shell(100000 + a, hammer, {n1, n2, centre, centre}, kT);
   }
-  for (int32_t i : top) m.v0[static_cast<size_t>(i)] = {0.0, 0.0, -kV0};
+  for (int32_t i : face) m.v0[static_cast<size_t>(i)] = {0.0, 0.0, -kV0};
   m.v0[static_cast<size_t>(centre)] = {0.0, 0.0, -kV0};
-  Structure s(std::move(m));
+  Structure s(std::move(m), loading);
   EXPECT_EQ(s.rigid_bodies().size(), 1u);
   const double e0 = 0.5 * hammer_mass * kV0 * kV0;
   EXPECT_NEAR(s.energies().kinetic, e0, 1e-9 * e0) << "the hammer alone moves at the start";
@@ -175,6 +202,47 @@ TEST(PileWave, SteelsPoissonRatioKeepsTheDecayAndTheReturnTime) {
   EXPECT_LT(m.energy, 0.01);
   // The head's ring mode rides on the solution (see the top): within 10 %.
   EXPECT_LT(m.worst, 0.10);
+}
+
+// The cushion: the hammer on the head through a spring k, the pile a rod of
+// impedance Z. With u the spring's shortening (F = k u), M x_h'' = -F and
+// Z x_p' = F give u'' + (k / Z) u' + (k / M) u = 0, u(0) = 0, u'(0) = v0:
+//   u = (v0 / wd) exp(-z w0 t) sin(wd t),  w0^2 = k / M,  z = k / (2 Z w0)
+// (the mass-spring-rod solution, Smith's cushion without soil), the
+// contact ending at pi / wd, when the compression-only spring lets go. Here
+// M = 200 kg, k = 1e9 N/m: z = 0.60, contact 1.75 ms, well before the toe's
+// reflection returns (3.96 ms). The pile is steel (nu = 0.3): the springs
+// push the head ring down without holding it round, and the solution holds
+// within 0.5 % (nu = 0 gives -0.13 % on the peak, +0.22 % on the contact).
+TEST(PileWave, CushionedBlowFollowsTheMassSpringRodSolution) {
+  const Rod r = rod();
+  const double mass = 200.0, k = 1.0e9;
+  const double w0 = std::sqrt(k / mass), z = k / (2.0 * r.z * w0), wd = w0 * std::sqrt(1.0 - z * z);
+  ASSERT_LT(z, 1.0);
+  const double duration = 3.14159265358979323846 / wd;
+  const double t_peak = std::atan2(wd, z * w0) / wd;
+  const double f_peak = k * kV0 / wd * std::exp(-z * w0 * t_peak) * std::sin(wd * t_peak);
+  ASSERT_LT(duration, 2.0 * kL / r.c);
+  const Blow b = strike(mass, 1.2 * duration, 0.3, k);  // steel: the springs leave the head free to breathe
+  ASSERT_GT(b.t.size(), 100u);
+  double peak = 0.0, t_at = 0.0, t_end = 0.0;
+  for (size_t i = 0; i < b.t.size(); ++i) {
+    if (b.force[i] > peak) {
+      peak = b.force[i];
+      t_at = b.t[i];
+    }
+    if (t_end == 0.0 && i > 0 && b.t[i] > t_at && peak > 0.0 && b.force[i] <= 0.0)
+      t_end = b.t[i - 1] + (b.t[i] - b.t[i - 1]) * b.force[i - 1] / (b.force[i - 1] - b.force[i]);
+  }
+  std::printf(
+      "cushioned blow: peak %.4g N at %.4g ms (solution %.4g N at %.4g ms, %+.2f %%), contact %.4g ms "
+      "(solution %.4g ms, %+.2f %%), energy within %.3f %%\n",
+      peak, 1e3 * t_at, f_peak, 1e3 * t_peak, 100.0 * (peak / f_peak - 1.0), 1e3 * t_end, 1e3 * duration,
+      100.0 * (t_end / duration - 1.0), 100.0 * b.energy_error);
+  // The 5 % on the peak force and the contact's duration.
+  EXPECT_NEAR(peak / f_peak, 1.0, 0.05);
+  EXPECT_NEAR(t_end / duration, 1.0, 0.05);
+  EXPECT_LT(b.energy_error, 0.01);
 }
 
 }  // namespace

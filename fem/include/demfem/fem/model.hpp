@@ -11,6 +11,7 @@
 #include "demfem/base/loading.hpp"
 #include "demfem/base/rules.hpp"
 #include "demfem/base/vec3.hpp"
+#include "demfem/fem/discrete.hpp"
 #include "demfem/fem/element_block.hpp"
 #include "demfem/fem/material.hpp"
 #include "demfem/fem/shell_bt.hpp"
@@ -138,6 +139,9 @@ struct Model {
   std::vector<SegmentPressure> pressures;
   std::vector<PrescribedMotion> motions;
   std::vector<RigidShape> shapes;
+  // *ELEMENT_DISCRETE springs and dashpots between nodes (fem/discrete.hpp).
+  std::vector<DiscreteMaterial> discrete_materials;
+  std::vector<DiscreteElement> discretes;
   GlobalDamping damping;
   Subcycle subcycle;
   BulkViscosity bulk_viscosity;  // *CONTROL_BULK_VISCOSITY (shells with TYPE = -2)

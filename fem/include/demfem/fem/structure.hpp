@@ -16,6 +16,7 @@
 #include "demfem/base/state_archive.hpp"
 #include "demfem/base/status.hpp"
 #include "demfem/base/vec3.hpp"
+#include "demfem/fem/discrete.hpp"
 #include "demfem/fem/membrane.hpp"
 #include "demfem/fem/model.hpp"
 #include "demfem/fem/rigid_body.hpp"
@@ -126,6 +127,7 @@ class Structure {
   const std::vector<MembraneBlock>& membranes() const { return membranes_; }
   const std::vector<ShellBlock>& shells() const { return shells_; }
   const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
+  const DiscreteSet& discretes() const { return discretes_; }
   // The body a rigid part moves as; nullptr if the part is not a rigid body.
   const RigidBody* rigid_body_of_part(int32_t part) const {
     for (size_t b = 0; b < bodies_.size(); ++b)
@@ -223,6 +225,7 @@ class Structure {
   double tssfac_ = 0.9;
   std::vector<MembraneBlock> membranes_;
   std::vector<ShellBlock> shells_;
+  DiscreteSet discretes_;  // *ELEMENT_DISCRETE springs and dashpots
   std::vector<RigidBody> bodies_;
   std::vector<int32_t> body_part_;  // [bodies] part index
   // [blocks] which kernel holds the block: 0 membrane, 1 shell, 2 rigid; and its index.

@@ -1,0 +1,172 @@
+#include "demfem/fem/discrete.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "demfem/base/status.hpp"
+
+namespace demfem::fem {
+namespace {
+
+[[noreturn]] void invalid(const DiscreteElement& e, const std::string& what) {
+  throw Error(Status::InvalidInput, "discrete element " + std::to_string(e.id) + " (part " +
+                                        std::to_string(e.part_id) + "): " + what);
+}
+
+// The curve at x, its end segments' slopes carried on beyond its ends.
+double extrapolated(const Curve& c, double x) {
+  const std::vector<double>& a = c.abscissa;
+  const std::vector<double>& o = c.ordinate;
+  const size_t n = a.size();
+  if (n >= 2 && x < a.front()) return o[0] + (x - a[0]) * (o[1] - o[0]) / (a[1] - a[0]);
+  if (n >= 2 && x > a.back())
+    return o[n - 1] + (x - a[n - 1]) * (o[n - 1] - o[n - 2]) / (a[n - 1] - a[n - 2]);
+  return c.eval(x);
+}
+
+double steepest_slope(const Curve& c) {
+  double k = 0.0;
+  for (size_t i = 1; i < c.abscissa.size(); ++i)
+    k = std::max(k, std::fabs((c.ordinate[i] - c.ordinate[i - 1]) / (c.abscissa[i] - c.abscissa[i - 1])));
+  return k;
+}
+
+double largest_value(const Curve& c) {
+  double v = 0.0;
+  for (double y : c.ordinate) v = std::max(v, std::fabs(y));
+  return v;
+}
+
+bool finite_nonnegative(double v) { return v >= 0.0 && std::isfinite(v); }
+
+}  // namespace
+
+DiscreteSet::DiscreteSet(std::vector<DiscreteElement> elements, std::vector<DiscreteMaterial> materials,
+                         const std::vector<Curve>& curves, const std::vector<Vec3>& x0)
+    : e_(std::move(elements)), mat_(std::move(materials)), curves_(curves) {
+  length0_.resize(e_.size());
+  stiffness_.resize(e_.size());
+  damping_.resize(e_.size());
+  for (size_t k = 0; k < e_.size(); ++k) {
+    const DiscreteElement& e = e_[k];
+    const auto nodes = static_cast<int64_t>(x0.size());
+    if (e.n1 < 0 || e.n2 < 0 || e.n1 >= nodes || e.n2 >= nodes) invalid(e, "a node is missing");
+    if (e.n1 == e.n2) invalid(e, "N1 and N2 are the same node");
+    if (e.material < 0 || static_cast<size_t>(e.material) >= mat_.size()) invalid(e, "no discrete material");
+    if (!finite_nonnegative(e.scale)) invalid(e, "field S (the force's scale factor) must be >= 0");
+    if (!std::isfinite(e.offset)) invalid(e, "field OFFSET must be finite");
+    const double l0 = norm(x0[static_cast<size_t>(e.n2)] - x0[static_cast<size_t>(e.n1)]);
+    // The line between the nodes is the element's direction (VID = 0).
+    if (!(l0 > 0.0))
+      invalid(e,
+              "its nodes coincide: a discrete element of zero length needs an orientation (VID), which "
+              "demfem does not support; place N2 apart from N1 along the spring");
+    length0_[k] = l0;
+    const DiscreteMaterial& m = mat_[static_cast<size_t>(e.material)];
+    const std::string of = "material " + std::to_string(m.id) + ": ";
+    auto curve = [&](int c, const char* field) -> const Curve& {
+      if (c < 0 || static_cast<size_t>(c) >= curves_.size())
+        invalid(e, of + "curve " + field + " is missing");
+      const Curve& cv = curves_[static_cast<size_t>(c)];
+      if (cv.abscissa.size() < 2)
+        invalid(e, of + "curve " + std::to_string(cv.id) + " (" + field + ") needs at least two points");
+      return cv;
+    };
+    switch (m.kind) {
+      case DiscreteMaterial::Kind::SpringElastic:
+        if (!finite_nonnegative(m.k)) invalid(e, of + "field K must be >= 0");
+        stiffness_[k] = e.scale * m.k;
+        break;
+      case DiscreteMaterial::Kind::DamperViscous:
+        if (!finite_nonnegative(m.dc)) invalid(e, of + "field DC must be >= 0");
+        damping_[k] = e.scale * m.dc;
+        break;
+      case DiscreteMaterial::Kind::SpringNonlinearElastic: {
+        const double factor = m.rate_curve >= 0 ? largest_value(curve(m.rate_curve, "LCR")) : 1.0;
+        stiffness_[k] = e.scale * factor * steepest_slope(curve(m.curve, "LCD"));
+        break;
+      }
+      default:
+        invalid(e, of + "not a spring or a damper");
+    }
+  }
+}
+
+double DiscreteSet::law(const DiscreteMaterial& m, double elongation, double rate) const {
+  switch (m.kind) {
+    case DiscreteMaterial::Kind::SpringElastic:
+      return m.k * elongation;
+    case DiscreteMaterial::Kind::DamperViscous:
+      return m.dc * rate;
+    case DiscreteMaterial::Kind::SpringNonlinearElastic: {
+      const double f = extrapolated(curves_[static_cast<size_t>(m.curve)], elongation);
+      return m.rate_curve >= 0 ? f * curves_[static_cast<size_t>(m.rate_curve)].eval(rate) : f;
+    }
+  }
+  return 0.0;
+}
+
+double DiscreteSet::force(size_t k, const Vec3* x, const Vec3* v, double* elongation) const {
+  const DiscreteElement& e = e_[k];
+  const Vec3 d = x[e.n2] - x[e.n1];
+  const double l = norm(d);
+  const Vec3 n = (1.0 / l) * d;
+  const double stretch = l - length0_[k] + e.offset;
+  if (elongation) *elongation = stretch;
+  return e.scale * law(mat_[static_cast<size_t>(e.material)], stretch, dot(v[e.n2] - v[e.n1], n));
+}
+
+int64_t DiscreteSet::add_forces(const Vec3* x, const Vec3* v, Vec3* f) const {
+  for (size_t k = 0; k < e_.size(); ++k) {
+    const DiscreteElement& e = e_[k];
+    const Vec3 d = x[e.n2] - x[e.n1];
+    const double l = norm(d);
+    const Vec3 n = (1.0 / l) * d;
+    const double rate = dot(v[e.n2] - v[e.n1], n);
+    const double stretch = l - length0_[k] + e.offset;
+    const double force = e.scale * law(mat_[static_cast<size_t>(e.material)], stretch, rate);
+    if (!std::isfinite(force) || !(l > 0.0)) return static_cast<int64_t>(k);
+    f[e.n1] += force * n;  // tension pulls N1 toward N2
+    f[e.n2] -= force * n;
+  }
+  return -1;
+}
+
+double DiscreteSet::stable_time_step(const std::vector<double>& inverse_mass) const {
+  // The elements on one pair of nodes act in parallel: grouped by the pair.
+  struct Item {
+    int32_t a, b;
+    size_t k;
+  };
+  std::vector<Item> items;
+  items.reserve(e_.size());
+  for (size_t k = 0; k < e_.size(); ++k)
+    items.push_back({std::min(e_[k].n1, e_[k].n2), std::max(e_[k].n1, e_[k].n2), k});
+  std::sort(items.begin(), items.end(), [](const Item& p, const Item& q) {
+    return p.a < q.a || (p.a == q.a && (p.b < q.b || (p.b == q.b && p.k < q.k)));
+  });
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t s = 0; s < items.size();) {
+    double k = 0.0, c = 0.0;
+    size_t t = s;
+    for (; t < items.size() && items[t].a == items[s].a && items[t].b == items[s].b; ++t) {
+      k += stiffness_[items[t].k];
+      c += damping_[items[t].k];
+    }
+    const double im =
+        inverse_mass[static_cast<size_t>(items[s].a)] + inverse_mass[static_cast<size_t>(items[s].b)];
+    s = t;
+    if (!(im > 0.0)) continue;  // both ends held
+    if (k > 0.0) {
+      const double w = std::sqrt(k * im), z = c * im / (2.0 * w);
+      dt = std::min(dt, (2.0 / w) * (std::sqrt(1.0 + z * z) - z));
+    } else if (c > 0.0) {
+      dt = std::min(dt, 2.0 / (c * im));  // a dashpot alone: |1 - dt c im| <= 1
+    }
+  }
+  return dt;
+}
+
+}  // namespace demfem::fem
