@@ -108,6 +108,32 @@ double DiscreteSet::law(const DiscreteMaterial& m, double elongation, double rat
   return 0.0;
 }
 
+double DiscreteSet::initial_energy() const {
+  double sum = 0.0;
+  for (const DiscreteElement& e : e_) {
+    if (e.offset == 0.0) continue;
+    const DiscreteMaterial& m = mat_[static_cast<size_t>(e.material)];
+    double energy = 0.0;
+    if (m.kind == DiscreteMaterial::Kind::SpringElastic) {
+      energy = 0.5 * m.k * e.offset * e.offset;
+    } else if (m.kind == DiscreteMaterial::Kind::SpringNonlinearElastic) {
+      // The curve is piecewise linear: the trapezoids from 0 to OFFSET, at
+      // the curve's points between them, are exact.
+      const Curve& c = curves_[static_cast<size_t>(m.curve)];
+      std::vector<double> at = {0.0, e.offset};
+      for (double x : c.abscissa)
+        if ((x > 0.0 && x < e.offset) || (x < 0.0 && x > e.offset)) at.push_back(x);
+      std::sort(at.begin(), at.end());
+      for (size_t i = 1; i < at.size(); ++i)
+        energy += 0.5 * (at[i] - at[i - 1]) * (extrapolated(c, at[i]) + extrapolated(c, at[i - 1]));
+      if (e.offset < 0.0) energy = -energy;  // the sum ran from OFFSET up to 0
+      if (m.rate_curve >= 0) energy *= curves_[static_cast<size_t>(m.rate_curve)].eval(0.0);
+    }
+    sum += e.scale * energy;
+  }
+  return sum;
+}
+
 double DiscreteSet::force(size_t k, const Vec3* x, const Vec3* v, double* elongation) const {
   const DiscreteElement& e = e_[k];
   const Vec3 d = x[e.n2] - x[e.n1];

@@ -224,6 +224,7 @@ Structure::Structure(Model model, Loading loading, double tssfac)
   const Status s = compute_forces();
   if (s != Status::Ok) throw Error(s, error_);
   dt_ = stable_time_step();
+  initial_internal_ = discretes_.initial_energy();
   initial_kinetic_ = energies().kinetic;
 }
 
@@ -511,6 +512,7 @@ Vec3 Structure::synchronous_angular_velocity(size_t i) const {
 
 FemEnergies Structure::energies() const {
   FemEnergies e = work_;
+  e.internal += initial_internal_;
   e.kinetic = 0.0;
   for (size_t i = 0; i < x_.size(); ++i) {
     if (body_of_node_[i] >= 0) continue;

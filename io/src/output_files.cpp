@@ -17,6 +17,10 @@ OutputFiles::OutputFiles(const world::World& world, const std::string& dir, Resu
     rbdout_ = std::make_unique<RbdoutWriter>(dir + "/rbdout.csv", resume);
     names_.insert(names_.end(), {"rbforc.csv", "rbdout.csv"});
   }
+  if (fe && fe->discretes().size() > 0) {
+    deforc_ = std::make_unique<DeforcWriter>(dir + "/deforc.csv", resume);
+    names_.push_back("deforc.csv");
+  }
   if (!world.couplings().empty()) {
     rcforc_ = std::make_unique<RcforcWriter>(dir + "/rcforc.csv", resume);
     names_.push_back("rcforc.csv");
@@ -39,6 +43,7 @@ void OutputFiles::write(const world::World& world, const world::OutputsDue& what
     glstat_->write(world);
     if (rbforc_) rbforc_->write(*fe);
     if (rbdout_) rbdout_->write(*fe);
+    if (deforc_) deforc_->write(*fe);
     if (rcforc_) rcforc_->write(world.time(), world.couplings());
   }
   if (what.states) states_->write(world.dem(), fe);

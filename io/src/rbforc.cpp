@@ -21,4 +21,15 @@ void RbdoutWriter::write(const fem::Structure& fem) {
   csv_.flush();
 }
 
+void DeforcWriter::write(const fem::Structure& fem) {
+  const fem::DiscreteSet& set = fem.discretes();
+  for (size_t k = 0; k < set.size(); ++k) {
+    double elongation = 0.0;
+    const double force = set.force(k, fem.positions().data(), fem.velocities().data(), &elongation);
+    std::fprintf(csv_.get(), "%.9e,%lld,%.9e,%.9e\n", fem.time(),
+                 static_cast<long long>(set.elements()[k].id), force, elongation);
+  }
+  csv_.flush();
+}
+
 }  // namespace demfem::io

@@ -150,8 +150,44 @@ TEST(Discrete, OffsetPretensionsTheSpring) {
   add_element(m, add_material(m, DiscreteMaterial::Kind::SpringElastic, kK), a, b, 0.01);
   Structure s(std::move(m));
   EXPECT_NEAR(s.discretes().force(0, s.positions().data(), s.velocities().data()), kK * 0.01, 1e-9);
+  // The pre-tension's strain energy is the run's from the start, and the
+  // balance holds with it as the mass springs back.
+  const double e0 = 0.5 * kK * 0.01 * 0.01;
+  EXPECT_NEAR(s.energies().internal, e0, 1e-12 * e0);
+  s.set_time_step(0.01 * s.stable_time_step());
   ASSERT_EQ(s.step(), Status::Ok) << s.last_error();
   EXPECT_LT(s.rigid_bodies()[1].velocity().x, 0.0) << "pulled toward the held mass";
+  for (int k = 0; k < 2000; ++k) ASSERT_EQ(s.step(), Status::Ok) << s.last_error();
+  const fem::FemEnergies e = s.energies();
+  EXPECT_GT(e.kinetic, 0.1 * e0);
+  EXPECT_NEAR(e.internal + e.kinetic - e.external, e0, 1e-3 * e0);
+}
+
+TEST(Discrete, InitialEnergyOfACurvesOffsetIsItsIntegral) {
+  // A compression-only curve with a kink: slope 2 K from 0 to -0.5, K beyond.
+  const std::vector<Curve> curves = {test::curve(1, {-1.0, -0.5, 0.0, 1.0}, {-1.5 * kK, -kK, 0.0, 0.0})};
+  DiscreteMaterial m;
+  m.kind = DiscreteMaterial::Kind::SpringNonlinearElastic;
+  m.curve = 0;
+  const std::vector<Vec3> x0 = {{0, 0, 0}, {1, 0, 0}};
+  auto energy = [&](double offset) {
+    DiscreteElement e;
+    e.id = 7;
+    e.material = 0;
+    e.n1 = 0;
+    e.n2 = 1;
+    e.offset = offset;
+    e.scale = 0.5;
+    return fem::DiscreteSet({e}, {m}, curves, x0).initial_energy();
+  };
+  // S (0.5) times the area under the curve from 0 to OFFSET: the triangle
+  // to -0.5 (K / 4), then trapezoids; nothing in tension.
+  EXPECT_NEAR(energy(-0.75), 0.5 * (0.25 * kK + 0.25 * 0.5 * (kK + 1.25 * kK)), 1e-9 * kK);
+  EXPECT_NEAR(energy(-0.2), 0.5 * (0.5 * 0.2 * 0.4 * kK), 1e-9 * kK);
+  EXPECT_EQ(energy(0.3), 0.0);
+  // Beyond the curve's first point its end slope (K) goes on: -2 K at -1.5.
+  EXPECT_NEAR(energy(-1.5),
+              0.5 * (0.25 * kK + 0.5 * 0.5 * (kK + 1.5 * kK) + 0.5 * 0.5 * (1.5 * kK + 2.0 * kK)), 1e-9 * kK);
 }
 
 void expect_refused(fem::Model m, const std::string& part, Loading loading = {}) {

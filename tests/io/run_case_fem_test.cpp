@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "demfem/io/deck.hpp"
 #include "demfem/io/run_case.hpp"
 #include "support/io_support.hpp"
 
@@ -157,6 +158,36 @@ sheet
   EXPECT_EQ(s.status, "error");
   EXPECT_TRUE(contains(s.message, "element 7")) << s.message;
   EXPECT_TRUE(fs::exists(dir / "states.h5"));
+}
+
+// deforc.csv: a row per discrete element per glstat output, its force and
+// elongation; a pre-tensioned spring between two rigid plates, one held.
+TEST_F(RunCaseFem, DiscreteElementsWriteTheirForcesToDeforc) {
+  std::string d =
+      "*KEYWORD\n*CONTROL_TERMINATION\n0.2\n*DATABASE_GLSTAT\n0.01\n"
+      "*MAT_RIGID\n1,7800,2e11,0.3\n1,7,7\n*MAT_RIGID\n2,7800,2e11,0.3\n*SECTION_SHELL\n1,2\n0.01\n"
+      "*PART\nheld\n1,1,1\n*PART\nfree\n2,1,2\n"
+      "*NODE\n1,0,0,0\n2,0.1,0,0\n3,0.1,0.1,0\n4,0,0.1,0\n5,0,0,0.5\n6,0.1,0,0.5\n7,0.1,0.1,0.5\n8,0,0.1,0."
+      "5\n"
+      "*ELEMENT_SHELL\n1,1,1,2,3,4\n2,2,5,6,7,8\n"
+      "*SECTION_DISCRETE\n3\n*MAT_SPRING_ELASTIC\n3,1.0e4\n*PART\nspring\n3,3,3\n"
+      "*ELEMENT_DISCRETE\n11,3,3,7,0,1.0,0,0.002\n*END\n";
+  const Summary s = run_case(parse_deck(d, "spring.k"), {dir.string(), false, nullptr});
+  ASSERT_EQ(s.status, "ok") << s.message;
+  const std::vector<std::string> rows = split(slurp(dir / "deforc.csv"), '\n');
+  ASSERT_GE(rows.size(), 10u);
+  EXPECT_EQ(rows[0], "time,eid,force,elongation");
+  const std::vector<std::string> first = split(rows[1], ',');
+  ASSERT_EQ(first.size(), 4u);
+  EXPECT_EQ(first[1], "11");
+  EXPECT_NEAR(std::stod(first[3]), 0.002, 1e-12) << "OFFSET at t = 0";
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string> f = split(rows[r], ',');
+    ASSERT_EQ(f.size(), 4u);
+    EXPECT_NEAR(std::stod(f[2]), 1.0e4 * std::stod(f[3]), 1e-6) << rows[r];  // F = K d
+  }
+  // The free plate pulled toward the held one: the spring shortens.
+  EXPECT_LT(std::stod(split(rows.back(), ',')[3]), 0.002);
 }
 
 }  // namespace

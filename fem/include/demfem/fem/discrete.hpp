@@ -77,6 +77,10 @@ class DiscreteSet {
   // The force of element k (> 0 tension) at x, v, and its elongation.
   double force(size_t k, const Vec3* x, const Vec3* v, double* elongation = nullptr) const;
 
+  // The strain energy the springs hold at t = 0 (their elongation OFFSET):
+  // S times the integral of the law from 0 to OFFSET at rest.
+  double initial_energy() const;
+
   // The central difference's limit for the springs and dashpots on each pair
   // of nodes, in parallel: (2 / w) (sqrt(1 + z^2) - z), w^2 = k (1/m1 + 1/m2),
   // z = c (1/m1 + 1/m2) / (2 w); k the springs' stiffness (S04: the curve's

@@ -25,9 +25,11 @@
 namespace demfem::fem {
 
 // Energies since the start, by the trapezoidal rule on the work of each force
-// over each step. Balance: internal + kinetic + damping - external = initial kinetic.
+// over each step. Balance: internal + kinetic + damping - external = the
+// initial kinetic energy plus the strain energy pre-tensioned discrete
+// elements hold at t = 0 (OFFSET), which `internal` starts from.
 struct FemEnergies {
-  double internal = 0.0;   // work of the element forces (hourglass included)
+  double internal = 0.0;   // work of the element forces (hourglass included), from the initial strain energy
   double hourglass = 0.0;  // work of the hourglass forces alone
   double kinetic = 0.0;    // of the deformable nodes and the rigid bodies, at time t
   double external = 0.0;   // work of loads, body loads, constraints and prescribed motions
@@ -262,6 +264,7 @@ class Structure {
   std::string error_;
   FemEnergies work_;  // accumulated (kinetic filled in by energies())
   double initial_kinetic_ = 0.0;
+  double initial_internal_ = 0.0;  // the strain energy discrete elements hold at t = 0 (OFFSET)
 };
 
 }  // namespace demfem::fem

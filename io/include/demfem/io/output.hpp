@@ -89,6 +89,19 @@ class RbdoutWriter {
   CsvFile csv_;
 };
 
+// deforc.csv: time,eid,force,elongation, a row per discrete element
+// (*ELEMENT_DISCRETE) per output (LS-DYNA's DEFORC): its force (> 0
+// tension, S included) and its elongation L - L0 + OFFSET.
+class DeforcWriter {
+ public:
+  explicit DeforcWriter(const std::string& path, Resume resume = {})
+      : csv_(path, "time,eid,force,elongation\n", resume) {}  // throws Error(IoError)
+  void write(const fem::Structure& fem);
+
+ private:
+  CsvFile csv_;
+};
+
 // rcforc.csv: time,surface,fx,fy,fz, a row per surface part of each
 // DE-to-surface coupling per output: the resultant of the contact forces the
 // spheres put on the part (`surface` is the part id).
@@ -163,7 +176,8 @@ class StatesWriter {
 };
 
 // The result files of a run in one directory: glstat.csv, states.h5 +
-// states.xdmf, and with rigid parts rbforc.csv and rbdout.csv, with couplings rcforc.csv,
+// states.xdmf, and with rigid parts rbforc.csv and rbdout.csv, with discrete
+// elements deforc.csv, with couplings rcforc.csv,
 // with measurement regions measure_ID.csv (a row where the contact forces
 // of the step were kept: not after a step that failed).
 // Written from a World; they hold no state of the run, only open files.
@@ -186,6 +200,7 @@ class OutputFiles {
   std::unique_ptr<StatesWriter> states_;
   std::unique_ptr<RbforcWriter> rbforc_;
   std::unique_ptr<RbdoutWriter> rbdout_;
+  std::unique_ptr<DeforcWriter> deforc_;
   std::unique_ptr<RcforcWriter> rcforc_;
   std::vector<std::unique_ptr<MeasureWriter>> measures_;  // [measure regions]
   std::vector<std::unique_ptr<VolumeWriter>> volumes_;    // [volume measures]
