@@ -172,33 +172,36 @@ void report(const char* what, const Measured& m, double f0, double tau, double t
 
 constexpr double kTau = 2e-3;  // M / Z: the decay time of the head force
 
-TEST(PileWave, HeadForceFollowsTheRodSolutionUntilTheToesReflectionReturns) {
+// A tied blow on the pile of Poisson's ratio `poisson`, measured and reported.
+Measured tied_blow(double poisson, const char* label) {
   const Rod r = rod();
   const double t_return = 2.0 * kL / r.c;  // 3.96 ms
-  const Blow b = strike(kTau * r.z, 1.3 * t_return, 0.0);
-  ASSERT_GT(b.t.size(), 100u);
+  const Blow b = strike(kTau * r.z, 1.3 * t_return, poisson);
+  EXPECT_GT(b.t.size(), 100u);
   const double f0 = r.z * kV0;
-  const Measured m = measure(b, f0, kTau, t_return);
-  report("nu = 0", m, f0, kTau, t_return);
+  Measured m = measure(b, f0, kTau, t_return);
+  report(label, m, f0, kTau, t_return);
+  m.peak /= f0;  // as fractions of the solution's
+  m.tau_fit /= kTau;
+  m.t_seen /= t_return;
+  return m;
+}
+
+TEST(PileWave, HeadForceFollowsTheRodSolutionUntilTheToesReflectionReturns) {
+  const Measured m = tied_blow(0.0, "nu = 0");
   // The tolerances: the peak and the decay time within 5 %, the
   // return within 2 %, the energy of the pile and the hammer within 1 %.
-  EXPECT_NEAR(m.peak / f0, 1.0, 0.05);
-  EXPECT_NEAR(m.tau_fit / kTau, 1.0, 0.05);
+  EXPECT_NEAR(m.peak, 1.0, 0.05);
+  EXPECT_NEAR(m.tau_fit, 1.0, 0.05);
   EXPECT_LT(m.worst, 0.05);
-  EXPECT_NEAR(m.t_seen / t_return, 1.0, 0.02);
+  EXPECT_NEAR(m.t_seen, 1.0, 0.02);
   EXPECT_LT(m.energy, 0.01);
 }
 
 TEST(PileWave, SteelsPoissonRatioKeepsTheDecayAndTheReturnTime) {
-  const Rod r = rod();
-  const double t_return = 2.0 * kL / r.c;
-  const Blow b = strike(kTau * r.z, 1.3 * t_return, 0.3);
-  ASSERT_GT(b.t.size(), 100u);
-  const double f0 = r.z * kV0;
-  const Measured m = measure(b, f0, kTau, t_return);
-  report("nu = 0.3", m, f0, kTau, t_return);
-  EXPECT_NEAR(m.tau_fit / kTau, 1.0, 0.05);
-  EXPECT_NEAR(m.t_seen / t_return, 1.0, 0.02);
+  const Measured m = tied_blow(0.3, "nu = 0.3");
+  EXPECT_NEAR(m.tau_fit, 1.0, 0.05);
+  EXPECT_NEAR(m.t_seen, 1.0, 0.02);
   EXPECT_LT(m.energy, 0.01);
   // The head's ring mode rides on the solution (see the top): within 10 %.
   EXPECT_LT(m.worst, 0.10);
