@@ -158,7 +158,9 @@ void FemKeywords::resolve_discretes(const DeckView& in, fem::Model& out, const s
       for (const DiscreteMaterialCard& d : discrete_materials_)
         if (d.m.id == part->mid) mc = &d;
       if (!mc) {
-        const std::string kind = material_keyword(part->mid);
+        std::string kind = material_keyword(part->mid);
+        for (const Material& elastic : in.elastic)
+          if (elastic.id == part->mid) kind = "*MAT_ELASTIC";
         fail(part->where,
              "material " + str(part->mid) + " of part " + str(c.pid) +
                  (kind.empty() ? " is not defined" : " is a " + kind) +

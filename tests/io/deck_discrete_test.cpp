@@ -86,6 +86,8 @@ TEST(DeckDiscrete, BadCardsAreRefusedNamingThem) {
       {spring({"*MAT_SPRING_NONLINEAR_ELASTIC", "7"}), "7", "MAT_SPRING_NONLINEAR_ELASTIC", "field LCD"},
       {spring({"*MAT_SPRING_NONLINEAR_ELASTIC", "7,8"}), "7,8", "MAT_SPRING_NONLINEAR_ELASTIC", "curve 8"},
       {spring({"*MAT_RIGID", "7,7800,2e11,0.3"}), "5,5,7", "PART", "a part of discrete elements needs"},
+      {spring(k, "1,5,3,13", {"*PART", "cushion2", "6,5,1", "*ELEMENT_DISCRETE", "2,6,4,13"}), "6,5,1",
+       "PART", "material 1 of part 6 is a *MAT_ELASTIC"},
       {spring(k, "1,5,3,13", {"*SECTION_DISCRETE", "5,0"}), "5,0", "SECTION_DISCRETE",
        "section 5 is defined twice"},
   };
