@@ -9,7 +9,9 @@
 # the other shell tests), the triaxial series (tests/triaxial: 9 minutes of
 # one core in Release) and its consolidation test (10 minutes here, near the
 # timeout; the lattice, servo, preparation and measurement tests run the
-# same code here in seconds), the Python example (ctypes cannot load a library
+# same code here in seconds), the geostatic bed and its jacking (55 s of one
+# core in Release: the generation, coupling, shape and measurement code they
+# run is checked here by the tests of each), the Python example (ctypes cannot load a library
 # built with ASan into an interpreter built without it), and the ABI and
 # install checks (they compare the Release library's exported symbols).
 set -euo pipefail
@@ -25,4 +27,4 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebI
 cmake --build "$build" -j "$jobs" 2>&1 | grep -vE '^\[ *[0-9]+%\]|^-- |Consolidate compiler generated dependencies' || true
 cd "$build"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --output-on-failure -j "$jobs" --timeout 900 -LE python -E 'NotchedPlate|TriaxialSmall|^abi\.|^install\.|^triaxial\.'
+ctest --output-on-failure -j "$jobs" --timeout 900 -LE python -E 'NotchedPlate|TriaxialSmall|GeostaticBed|^abi\.|^install\.|^triaxial\.'
