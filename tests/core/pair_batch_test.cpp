@@ -141,9 +141,14 @@ TEST_P(PairBatch, GivesTheGeneralKernelsForcesTorquesAndSprings) {
     expect_same(la.shear, lb.shear, "spring", step);
     expect_same(la.roll, lb.roll, "rolling spring", step);
     for (const Vec3& s : la.roll) rolled = std::max(rolled, norm(s));
+    // The dashpot's history (vn of the last step), to rounding as the rest.
     ASSERT_EQ(la.vn_prev.size(), lb.vn_prev.size());
+    double vn_scale = 0.0;
+    for (double vn : la.vn_prev) vn_scale = std::max(vn_scale, std::fabs(vn));
     for (size_t k = 0; k < la.vn_prev.size(); ++k)
-      ASSERT_EQ(la.vn_prev[k], lb.vn_prev[k]) << "the dashpot's history [" << k << "] at step " << step;
+      ASSERT_LE(std::fabs(la.vn_prev[k] - lb.vn_prev[k]), 1e-12 * vn_scale)
+          << "the dashpot's history [" << k << "] at step " << step << ": " << la.vn_prev[k] << " vs "
+          << lb.vn_prev[k];
     if (record) expect_same(ra, rb, "recorded pair force", step);
     contacts += sa.contacts;
     // (a linear contact's first step apart adds its exit impulse)
