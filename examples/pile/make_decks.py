@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""The decks of the pile example: a geostatic bed poured into a cylindrical
+chamber and a rigid pile jacked into it (docs/validation.md, "Geostatic bed"
+and "Jacking").
+
+    python3 make_decks.py            writes jack_small.k and jack.k
+
+jack_small.k is the bed of the test suite (3000 spheres of 4 mm in a chamber
+60 mm across, 5 piles of 12 mm: tests/validation/geostatic_bed_test.cpp);
+jack.k 20 000 of the same grains in a chamber 110 mm across (27 grains, 9
+piles) and a bed about 130 mm deep. The chamber's wall is frictionless (a held rigid
+cylinder of shells), its floor a held rigid plate whose reaction is a
+coupling's (rcforc.csv, part 4); the pile (part 3) is a *DEMFEM_RIGID_SHAPE
+cylinder held above the loose cloud until the bed has settled (0.5 s), brought
+down fast to just above the bed, then jacked at 50 mm/s.
+"""
+import math
+import sys
+from pathlib import Path
+
+RHO = 2650.0  # the grains' density
+RADIUS = 0.002  # the grains' radius
+
+
+def deck(spheres, chamber, pile_radius, bed_top, depth, out):
+    """A bed of `spheres` grains in a chamber of radius `chamber`, the pile of
+    `pile_radius` jacked from 10 mm above `bed_top` (the settled bed's
+    expected top) to about `depth` into it."""
+    # The loose cloud the spheres are generated in (about 0.27 solid), the
+    # pile's tip above it, the wall above both.
+    inside = chamber - 0.0006
+    cloud = spheres * 4.0 / 3.0 * math.pi * RADIUS ** 3 / 0.27 / (math.pi * inside ** 2)
+    z0 = cloud + 0.005
+    height = z0 + 0.01
+    fast = 6.0  # x 0.05 m/s: the descent to the bed
+    t_fast = 0.51 + (z0 - (bed_top + 0.01)) / (fast * 0.05)
+    jack_end = t_fast + 0.01 + (0.01 + depth) / 0.05
+    lines = ["*KEYWORD", "*TITLE", f"pile jacked into a geostatic bed of {spheres} spheres",
+             "*CONTROL_TERMINATION", f"{jack_end:.4g}",
+             "*DATABASE_GLSTAT", "0.005", "*DATABASE_BINARY_D3PLOT", "0.05",
+             "*LOAD_BODY_Z", "0,9.81",
+             "$ the grains: Hertz-Mindlin, COR 0.3, FRIC 0.5",
+             "*MAT_ELASTIC", f"1,{RHO},5.0e7,0.25", "*PART", "sand", "1,0,1",
+             "*CONTROL_DISCRETE_ELEMENT", "0.0,0.0,0.5", "*DEMFEM_DE_MODEL", "1,0.3"]
+    # The wall: a held rigid cylinder of shells, about a grain diameter around.
+    around = max(24, int(2 * math.pi * chamber / (2 * RADIUS)))
+    up = 16
+    lines += ["$ the chamber's wall: held, frictionless", "*MAT_RIGID", "2,7850.0,2.0e11,0.3", "1,7,7",
+              "*SECTION_SHELL", "2,2", "0.001", "*PART", "wall", "2,2,2", "*NODE"]
+    for k in range(up + 1):
+        for a in range(around):
+            phi = 2 * math.pi * a / around
+            lines.append(f"{1000 + k * around + a},{chamber * math.cos(phi):.9g},{chamber * math.sin(phi):.9g},"
+                         f"{height * k / up:.9g}")
+    lines.append("*ELEMENT_SHELL")
+    for k in range(up):
+        for a in range(around):
+            n = 1000 + k * around
+            lines.append(f"{1 + k * around + a},2,{n + a},{n + (a + 1) % around},"
+                         f"{n + around + (a + 1) % around},{n + around + a}")
+    lines += ["*DEFINE_DE_TO_SURFACE_COUPLING", "1,2,3,1", "0.0,0.0,0.3,100,0,0,0"]
+    # The floor plate, 4 x 4 quads, its top at z = 0.
+    half = chamber + 0.01
+    first_floor = 1000 + (up + 1) * around + 10
+    lines += ["$ the floor: a held rigid plate (its reaction in rcforc.csv, part 4)",
+              "*SECTION_SHELL", "4,2", "0.002", "*PART", "floor", "4,4,2", "*NODE"]
+    for j in range(5):
+        for i in range(5):
+            lines.append(f"{first_floor + 5 * j + i},{-half + half * i / 2:.9g},{-half + half * j / 2:.9g},-0.001")
+    lines.append("*ELEMENT_SHELL")
+    first_floor_element = 1 + up * around + 10
+    for j in range(4):
+        for i in range(4):
+            n = first_floor + 5 * j + i
+            lines.append(f"{first_floor_element + 4 * j + i},4,{n},{n + 1},{n + 6},{n + 5}")
+    lines += ["*DEFINE_DE_TO_SURFACE_COUPLING", "1,4,3,1", "0.5,0.5,0.3,100,0,0,0"]
+    # The pile: a rigid cylinder above the loose cloud; x, y, rotations held.
+    z1 = z0 + 0.15
+    first_pile = first_floor + 30
+    h = 0.6 * pile_radius
+    lines += ["$ the pile: a rigid cylinder (*DEMFEM_RIGID_SHAPE), four shells for its mass",
+              "*MAT_RIGID", "3,7850.0,2.0e11,0.3", "1,4,7", "*SECTION_SHELL", "3,2", "0.001",
+              "*PART", "pile", "3,3,3", "*NODE"]
+    corners = [(-h, -h), (h, -h), (h, h), (-h, h)]
+    for k, (x, y) in enumerate(corners):
+        lines.append(f"{first_pile + k},{x:.9g},{y:.9g},{z0}")
+        lines.append(f"{first_pile + 4 + k},{x:.9g},{y:.9g},{z1}")
+    lines.append("*ELEMENT_SHELL")
+    first_pile_element = first_floor_element + 20
+    for k in range(4):
+        lines.append(f"{first_pile_element + k},3,{first_pile + k},{first_pile + (k + 1) % 4},"
+                     f"{first_pile + 4 + (k + 1) % 4},{first_pile + 4 + k}")
+    lines += ["*DEMFEM_RIGID_SHAPE", f"3,2,0,0,{0.5 * (z0 + z1):.9g}", "0,0,1", f"{pile_radius},{z1 - z0:.9g}"]
+    # Held to 0.5 s, down at 300 mm/s to 10 mm above the bed, then 50 mm/s.
+    lines += ["$ the pile's speed (x 0.05 m/s): held, brought down, jacked", "*DEFINE_CURVE", "9",
+              "0.0,0.0", "0.5,0.0", f"0.51,-{fast}", f"{t_fast:.6g},-{fast}", f"{t_fast + 0.01:.6g},-1.0",
+              "100.0,-1.0", "*BOUNDARY_PRESCRIBED_MOTION_RIGID", "3,3,0,9,0.05",
+              "*DEFINE_DE_TO_SURFACE_COUPLING", "1,3,3,1", "0.5,0.5,0.3,100,0,0,0"]
+    # The mould of the generation (the chamber's inside, about 0.3 solid),
+    # and a measurement region per 12 mm layer of the bed.
+    lines += ["*DEMFEM_MEASURE_REGION", "1,2,0", f"0,0,0.0,0,0,{cloud:.6g},{inside:.9g}"]
+    z = 0.008
+    layer = 2
+    while z + 0.012 < bed_top - 0.01:
+        lines += ["*DEMFEM_MEASURE_REGION", f"{layer},2,0.05", f"0,0,{z:.6g},0,0,{z + 0.012:.6g},{chamber}"]
+        z += 0.012
+        layer += 1
+    lines += ["*DEMFEM_GENERATE", f"1,{spheres},{RADIUS},{RADIUS},3,1", "*END"]
+    Path(out).write_text("\n".join(lines) + "\n")
+
+
+def bed_top(spheres, chamber, fraction=0.55):
+    """The settled bed's top at a solid fraction of about 0.55."""
+    return spheres * 4.0 / 3.0 * math.pi * RADIUS ** 3 / fraction / (math.pi * chamber ** 2)
+
+
+def main():
+    here = Path(__file__).resolve().parent
+    small = (3000, 0.03)
+    large = (20000, 0.055)
+    for (n, r), name, depth in ((small, "jack_small.k", 0.02), (large, "jack.k", 0.06)):
+        deck(n, r, 0.006, bed_top(n, r), depth, here / name)
+        print(f"{name}: {n} spheres, chamber {2 * r * 1000:.0f} mm, bed about {bed_top(n, r) * 1000:.0f} mm deep")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
