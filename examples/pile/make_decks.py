@@ -10,9 +10,10 @@ jack_small.k is the bed of the test suite (3000 spheres of 4 mm in a chamber
 jack.k 20 000 of the same grains in a chamber 110 mm across (27 grains, 9
 piles) and a bed about 130 mm deep. The chamber's wall is frictionless (a held rigid
 cylinder of shells), its floor a held rigid plate whose reaction is a
-coupling's (rcforc.csv, part 4); the pile (part 3) is a *DEMFEM_RIGID_SHAPE
-cylinder held above the loose cloud until the bed has settled (0.5 s), brought
-down fast to just above the bed, then jacked at 50 mm/s.
+coupling's (rcforc.csv, part 4); the pile is two *DEMFEM_RIGID_SHAPE
+cylinders moving as one, its shaft (part 3) and its tip (part 5, one
+diameter long), held above the loose cloud until the bed has settled (0.5 s),
+brought down fast to just above the bed, then jacked at 50 mm/s.
 """
 import math
 import sys
@@ -74,28 +75,36 @@ def deck(spheres, chamber, pile_radius, bed_top, depth, out):
             n = first_floor + 5 * j + i
             lines.append(f"{first_floor_element + 4 * j + i},4,{n},{n + 1},{n + 6},{n + 5}")
     lines += ["*DEFINE_DE_TO_SURFACE_COUPLING", "1,4,3,1", "0.5,0.5,0.3,100,0,0,0"]
-    # The pile: a rigid cylinder above the loose cloud; x, y, rotations held.
-    z1 = z0 + 0.15
-    first_pile = first_floor + 30
-    h = 0.6 * pile_radius
-    lines += ["$ the pile: a rigid cylinder (*DEMFEM_RIGID_SHAPE), four shells for its mass",
+    # The pile: two rigid cylinders moving as one, the tip (part 5, one pile
+    # diameter long, flat-ended) under the shaft (part 3), so that rcforc.csv
+    # splits the resistance; above the loose cloud; x, y, rotations held.
+    tip_length = 2.0 * pile_radius
+    z_tip, z1 = z0 + tip_length, z0 + 0.15
+    lines += ["$ the pile's shaft (3) and tip (5): rigid cylinders (*DEMFEM_RIGID_SHAPE), four shells each",
+              "$ for their mass; the same prescribed motion moves both",
               "*MAT_RIGID", "3,7850.0,2.0e11,0.3", "1,4,7", "*SECTION_SHELL", "3,2", "0.001",
-              "*PART", "pile", "3,3,3", "*NODE"]
+              "*PART", "shaft", "3,3,3", "*PART", "tip", "5,3,3", "*NODE"]
+    h = 0.6 * pile_radius
     corners = [(-h, -h), (h, -h), (h, h), (-h, h)]
-    for k, (x, y) in enumerate(corners):
-        lines.append(f"{first_pile + k},{x:.9g},{y:.9g},{z0}")
-        lines.append(f"{first_pile + 4 + k},{x:.9g},{y:.9g},{z1}")
-    lines.append("*ELEMENT_SHELL")
+    first_pile = first_floor + 30
     first_pile_element = first_floor_element + 20
-    for k in range(4):
-        lines.append(f"{first_pile_element + k},3,{first_pile + k},{first_pile + (k + 1) % 4},"
-                     f"{first_pile + 4 + (k + 1) % 4},{first_pile + 4 + k}")
-    lines += ["*DEMFEM_RIGID_SHAPE", f"3,2,0,0,{0.5 * (z0 + z1):.9g}", "0,0,1", f"{pile_radius},{z1 - z0:.9g}"]
+    elements = []
+    for part, (lo, hi), base in ((3, (z_tip, z1), first_pile), (5, (z0, z_tip), first_pile + 8)):
+        for k, (x, y) in enumerate(corners):
+            lines.append(f"{base + k},{x:.9g},{y:.9g},{lo:.9g}")
+            lines.append(f"{base + 4 + k},{x:.9g},{y:.9g},{hi:.9g}")
+        for k in range(4):
+            elements.append(f"{first_pile_element + len(elements)},{part},{base + k},{base + (k + 1) % 4},"
+                            f"{base + 4 + (k + 1) % 4},{base + 4 + k}")
+    lines += ["*ELEMENT_SHELL"] + elements
+    lines += ["*DEMFEM_RIGID_SHAPE", f"3,2,0,0,{0.5 * (z_tip + z1):.9g}", "0,0,1", f"{pile_radius},{z1 - z_tip:.9g}",
+              "*DEMFEM_RIGID_SHAPE", f"5,2,0,0,{0.5 * (z0 + z_tip):.9g}", "0,0,1", f"{pile_radius},{tip_length:.9g}"]
     # Held to 0.5 s, down at 300 mm/s to 10 mm above the bed, then 50 mm/s.
     lines += ["$ the pile's speed (x 0.05 m/s): held, brought down, jacked", "*DEFINE_CURVE", "9",
               "0.0,0.0", "0.5,0.0", f"0.51,-{fast}", f"{t_fast:.6g},-{fast}", f"{t_fast + 0.01:.6g},-1.0",
-              "100.0,-1.0", "*BOUNDARY_PRESCRIBED_MOTION_RIGID", "3,3,0,9,0.05",
-              "*DEFINE_DE_TO_SURFACE_COUPLING", "1,3,3,1", "0.5,0.5,0.3,100,0,0,0"]
+              "100.0,-1.0", "*BOUNDARY_PRESCRIBED_MOTION_RIGID", "3,3,0,9,0.05", "5,3,0,9,0.05",
+              "*SET_PART_LIST", "6", "3,5",
+              "*DEFINE_DE_TO_SURFACE_COUPLING", "1,6,3,0", "0.5,0.5,0.3,100,0,0,0"]
     # The mould of the generation (the chamber's inside, about 0.3 solid),
     # and a measurement region per 12 mm layer of the bed.
     lines += ["*DEMFEM_MEASURE_REGION", "1,2,0", f"0,0,0.0,0,0,{cloud:.6g},{inside:.9g}"]
