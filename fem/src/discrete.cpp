@@ -49,6 +49,7 @@ DiscreteSet::DiscreteSet(std::vector<DiscreteElement> elements, std::vector<Disc
   length0_.resize(e_.size());
   stiffness_.resize(e_.size());
   damping_.resize(e_.size());
+  contact_.assign(e_.size(), 0);
   for (size_t k = 0; k < e_.size(); ++k) {
     const DiscreteElement& e = e_[k];
     const auto nodes = static_cast<int64_t>(x0.size());
@@ -85,7 +86,11 @@ DiscreteSet::DiscreteSet(std::vector<DiscreteElement> elements, std::vector<Disc
         break;
       case DiscreteMaterial::Kind::SpringNonlinearElastic: {
         const double factor = m.rate_curve >= 0 ? largest_value(curve(m.rate_curve, "LCR")) : 1.0;
-        stiffness_[k] = e.scale * factor * steepest_slope(curve(m.curve, "LCD"));
+        const Curve& c = curve(m.curve, "LCD");
+        stiffness_[k] = e.scale * factor * steepest_slope(c);
+        // Zero on one side of d = 0 (a spring that only pushes: a cushion),
+        // it acts as a contact does: it starts and ends within a step.
+        contact_[k] = extrapolated(c, 1e-9) == 0.0 || extrapolated(c, -1e-9) == 0.0;
         break;
       }
       default:
@@ -160,36 +165,49 @@ int64_t DiscreteSet::add_forces(const Vec3* x, const Vec3* v, Vec3* f) const {
   return -1;
 }
 
-double DiscreteSet::stable_time_step(const std::vector<double>& inverse_mass) const {
-  // The elements on one pair of nodes act in parallel: grouped by the pair.
-  struct Item {
-    int32_t a, b;
-    size_t k;
+double DiscreteSet::stable_time_step(const std::vector<double>& inverse_mass,
+                                     const std::vector<int64_t>& unit) const {
+  // Per mass: the stiffness and damping on it, the largest inverse mass of
+  // the nodes they act at. (A sorted list of (unit, element end), summed.)
+  struct End {
+    int64_t unit;
+    double k, c, im;
+    bool contact;
   };
-  std::vector<Item> items;
-  items.reserve(e_.size());
-  for (size_t k = 0; k < e_.size(); ++k)
-    items.push_back({std::min(e_[k].n1, e_[k].n2), std::max(e_[k].n1, e_[k].n2), k});
-  std::sort(items.begin(), items.end(), [](const Item& p, const Item& q) {
-    return p.a < q.a || (p.a == q.a && (p.b < q.b || (p.b == q.b && p.k < q.k)));
-  });
+  std::vector<End> ends;
+  ends.reserve(2 * e_.size());
+  for (size_t k = 0; k < e_.size(); ++k) {
+    const size_t a = static_cast<size_t>(e_[k].n1), b = static_cast<size_t>(e_[k].n2);
+    if (unit[a] == unit[b]) continue;  // both ends on one body: no net force on it
+    // A row of M^-1 K: the element's k on the diagonal, and again off it
+    // unless the other end is held (then it is no unknown of the system).
+    const double to_b = inverse_mass[b] > 0.0 ? 2.0 : 1.0, to_a = inverse_mass[a] > 0.0 ? 2.0 : 1.0;
+    ends.push_back({unit[a], to_b * stiffness_[k], to_b * damping_[k], inverse_mass[a], contact_[k] != 0});
+    ends.push_back({unit[b], to_a * stiffness_[k], to_a * damping_[k], inverse_mass[b], contact_[k] != 0});
+  }
+  std::sort(ends.begin(), ends.end(), [](const End& p, const End& q) { return p.unit < q.unit; });
   double dt = std::numeric_limits<double>::infinity();
-  for (size_t s = 0; s < items.size();) {
-    double k = 0.0, c = 0.0;
+  for (size_t s = 0; s < ends.size();) {
+    double k = 0.0, c = 0.0, im = 0.0;
+    bool contact = false;
     size_t t = s;
-    for (; t < items.size() && items[t].a == items[s].a && items[t].b == items[s].b; ++t) {
-      k += stiffness_[items[t].k];
-      c += damping_[items[t].k];
+    for (; t < ends.size() && ends[t].unit == ends[s].unit; ++t) {
+      k += ends[t].k;
+      c += ends[t].c;
+      im = std::max(im, ends[t].im);
+      contact = contact || ends[t].contact;
     }
-    const double im =
-        inverse_mass[static_cast<size_t>(items[s].a)] + inverse_mass[static_cast<size_t>(items[s].b)];
     s = t;
-    if (!(im > 0.0)) continue;  // both ends held
+    if (!(im > 0.0)) continue;  // held
     if (k > 0.0) {
-      const double w = std::sqrt(k * im), z = c * im / (2.0 * w);
+      const double w = std::sqrt(im * k), z = 0.5 * im * c / w;
       dt = std::min(dt, (2.0 / w) * (std::sqrt(1.0 + z * z) - z));
+      // A spring that only pushes takes the steps of a contact: its half
+      // period pi / w in kStepsPerContact (the DEM's rule); at the stable
+      // step alone a blow on one gained 80 % of its energy.
+      if (contact) dt = std::min(dt, 3.14159265358979323846 / (kStepsPerContact * w));
     } else if (c > 0.0) {
-      dt = std::min(dt, 2.0 / (c * im));  // a dashpot alone: |1 - dt c im| <= 1
+      dt = std::min(dt, 2.0 / (im * c));  // dashpots alone: |1 - dt im C| <= 1
     }
   }
   return dt;

@@ -234,8 +234,12 @@ double Structure::stable_time_step() const {
   for (const ShellBlock& b : shells_) dt = std::min(dt, b.stable_time_step(x_.data()));
   if (discretes_.size() > 0) {
     std::vector<double> inverse_mass(x_.size());
-    for (size_t i = 0; i < x_.size(); ++i) inverse_mass[i] = contact_inverse_mass(i);
-    dt = std::min(dt, discretes_.stable_time_step(inverse_mass));
+    std::vector<int64_t> unit(x_.size());  // the mass a node moves with: its body's, or its own
+    for (size_t i = 0; i < x_.size(); ++i) {
+      inverse_mass[i] = contact_inverse_mass(i);
+      unit[i] = body_of_node_[i] >= 0 ? -1 - body_of_node_[i] : static_cast<int64_t>(i);
+    }
+    dt = std::min(dt, discretes_.stable_time_step(inverse_mass, unit));
   }
   return tssfac_ * dt;
 }

@@ -26,8 +26,14 @@ using fem::Structure;
 // A rigid triangle of mass `mass` (*PART_INERTIA) whose centre is its node
 // `at`: a spring on that node pulls through the centre and turns nothing.
 // Returns that node.
-int32_t rigid_mass(fem::Model& m, int64_t id, double mass, Vec3 at, bool held, Vec3 v = {}) {
-  const int32_t mat = m.add_material(held ? test::held_rigid(id, 7850.0) : test::rigid(id, 7850.0));
+int32_t rigid_mass(fem::Model& m, int64_t id, double mass, Vec3 at, bool held, Vec3 v = {},
+                   bool turns = true) {
+  fem::Material material = held ? test::held_rigid(id, 7850.0) : test::rigid(id, 7850.0);
+  if (!held && !turns) {  // CMO = 1, CON2 = 7: rotations held, translations free
+    material.cmo = 1;
+    material.con2 = 7;
+  }
+  const int32_t mat = m.add_material(material);
   fem::Part p = test::part(id, mat, Formulation::BelytschkoTsay);
   p.given_inertia = true;
   p.mass = mass;
@@ -75,8 +81,11 @@ TEST(Discrete, TwoMassesOnASpringOscillateAtTheirFrequencyAndKeepTheirEnergy) {
   add_element(m, add_material(m, DiscreteMaterial::Kind::SpringElastic, kK), a, b);
   Structure s(std::move(m));
   const double im = 1.0 / kM1 + 1.0 / kM2, w = std::sqrt(kK * im);
-  // The pair's step: 2 / w, times TSSFAC.
-  EXPECT_NEAR(s.stable_time_step(), 0.9 * 2.0 / w, 1e-12 / w);
+  // The step: Gershgorin's 2 / sqrt(2 K / m1) (the lighter mass's row,
+  // above the exact w = sqrt(K (1/m1 + 1/m2))), times TSSFAC.
+  const double bound = std::sqrt(2.0 * kK / kM1);
+  ASSERT_GT(bound, w);
+  EXPECT_NEAR(s.stable_time_step(), 0.9 * 2.0 / bound, 1e-12 / w);
   s.set_time_step(0.02 / w);
   const double e0 = s.energies().kinetic;
   double worst = 0.0;
@@ -96,6 +105,24 @@ TEST(Discrete, TwoMassesOnASpringOscillateAtTheirFrequencyAndKeepTheirEnergy) {
   EXPECT_LT(worst, 1e-3) << "energy of the masses and the spring";
 }
 
+TEST(Discrete, SpringsOnOneRigidBodyAddInItsStep) {
+  // Four springs of K / 4 from a held body to three nodes of one free body
+  // that does not turn (every node moves it as its centre does): the free
+  // body sees K, and the step is that of one spring of K on one node.
+  fem::Model one, four;
+  for (fem::Model* m : {&one, &four}) {
+    rigid_mass(*m, 1, kM1, {0, 0, 0}, true);
+    rigid_mass(*m, 2, kM2, {0.5, 0, 0}, false, {}, false);
+  }
+  add_element(one, add_material(one, DiscreteMaterial::Kind::SpringElastic, kK), 0, 3);
+  const int32_t quarter = add_material(four, DiscreteMaterial::Kind::SpringElastic, 0.25 * kK);
+  for (int q = 0; q < 4; ++q) add_element(four, quarter, q % 3, 3 + q % 3);
+  Structure s1(std::move(one)), s4(std::move(four));
+  // One spring on a held body: the exact 2 / sqrt(K / m2).
+  EXPECT_NEAR(s1.stable_time_step(), 0.9 * 2.0 / std::sqrt(kK / kM2), 1e-12);
+  EXPECT_NEAR(s4.stable_time_step(), s1.stable_time_step(), 1e-12 * s1.stable_time_step());
+}
+
 TEST(Discrete, ADashpotBringsTheRelativeSpeedDownExponentially) {
   fem::Model m;
   const double v0 = 0.2, dc = 40.0;
@@ -104,7 +131,7 @@ TEST(Discrete, ADashpotBringsTheRelativeSpeedDownExponentially) {
   add_element(m, add_material(m, DiscreteMaterial::Kind::DamperViscous, dc), a, b);
   Structure s(std::move(m));
   const double im = 1.0 / kM1 + 1.0 / kM2;
-  EXPECT_NEAR(s.stable_time_step(), 0.9 * 2.0 / (dc * im), 1e-12 / (dc * im));
+  EXPECT_NEAR(s.stable_time_step(), 0.9 * kM1 / dc, 1e-12 / (dc * im));  // 2 / (2 C / m1), times TSSFAC
   s.set_time_step(0.002 / (dc * im));
   while (s.time() < 2.0 / (dc * im)) ASSERT_EQ(s.step(), Status::Ok) << s.last_error();
   const double rel = s.rigid_bodies()[1].velocity().x - s.rigid_bodies()[0].velocity().x;
@@ -127,6 +154,8 @@ TEST(Discrete, ACompressionOnlySpringGivesAHalfPeriodContactAndTheSpeedBack) {
   add_element(m, add_material(m, DiscreteMaterial::Kind::SpringNonlinearElastic, 0.0, 0), held, hammer);
   Structure s(std::move(m), loading);
   const double w = std::sqrt(kK / kM2);
+  // A spring that only pushes takes a contact's step: pi / (20 w), times TSSFAC.
+  EXPECT_NEAR(s.stable_time_step(), 0.9 * std::numbers::pi / (20.0 * w), 1e-12 / w);
   s.set_time_step(0.005 / w);
   double contact_end = 0.0;
   while (s.time() < 1.5 * std::numbers::pi / w) {

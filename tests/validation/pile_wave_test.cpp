@@ -216,7 +216,7 @@ TEST(PileWave, SteelsPoissonRatioKeepsTheDecayAndTheReturnTime) {
 // M = 200 kg, k = 1e9 N/m: z = 0.60, contact 1.75 ms, well before the toe's
 // reflection returns (3.96 ms). The pile is steel (nu = 0.3): the springs
 // push the head ring down without holding it round, and the solution holds
-// within 0.5 % (nu = 0 gives -0.13 % on the peak, +0.22 % on the contact).
+// within 0.5 % (nu = 0 gives -0.13 % on the peak, +0.2 % on the contact).
 TEST(PileWave, CushionedBlowFollowsTheMassSpringRodSolution) {
   const Rod r = rod();
   const double mass = 200.0, k = 1.0e9;

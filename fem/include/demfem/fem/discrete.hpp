@@ -32,6 +32,10 @@
 
 namespace demfem::fem {
 
+// Steps per contact of a spring that only pushes, as the DEM's contacts take
+// (core/time_step.hpp's kStepsPerContact; fem does not include core).
+inline constexpr double kStepsPerContact = 20.0;
+
 struct DiscreteMaterial {
   enum class Kind : int {
     SpringElastic = 1,           // *MAT_SPRING_ELASTIC, *MAT_S01
@@ -81,12 +85,20 @@ class DiscreteSet {
   // S times the integral of the law from 0 to OFFSET at rest.
   double initial_energy() const;
 
-  // The central difference's limit for the springs and dashpots on each pair
-  // of nodes, in parallel: (2 / w) (sqrt(1 + z^2) - z), w^2 = k (1/m1 + 1/m2),
-  // z = c (1/m1 + 1/m2) / (2 w); k the springs' stiffness (S04: the curve's
-  // steepest segment), c the dashpots'; inverse_mass[i] what a force on
-  // node i moves (0: held). Infinite with none.
-  double stable_time_step(const std::vector<double>& inverse_mass) const;
+  // The central difference's limit of the springs and dashpots: for each
+  // mass they act on (`unit[i]`: the same for every node of one rigid body,
+  // the node's own otherwise) Gershgorin's bound on the highest frequency,
+  // w^2 <= im K, K the sum over the springs on it of k (S04: the curve's
+  // steepest segment) twice, once where the other end is held, im the
+  // largest inverse_mass[i] of its nodes they hold (0: held); the step is
+  // (2 / w) (sqrt(1 + z^2) - z), z = im C / (2 w), C the dashpots' sum alike.
+  // Several springs on one rigid body (a cushion of four under a ram) add:
+  // each alone would allow twice the step. A spring that only pushes (an
+  // S04 curve zero on one side of 0) starts and ends within a step, as a
+  // contact: its mass takes at most pi / (kStepsPerContact w), the DEM's
+  // steps per contact. An element with both ends on one body exerts no net
+  // force on it and is left out. Infinite with none.
+  double stable_time_step(const std::vector<double>& inverse_mass, const std::vector<int64_t>& unit) const;
 
  private:
   double law(const DiscreteMaterial& m, double elongation, double rate) const;
@@ -95,6 +107,7 @@ class DiscreteSet {
   std::vector<Curve> curves_;                // the curves the materials use, by index (copied from the run's)
   std::vector<double> length0_;              // [elements] L0
   std::vector<double> stiffness_, damping_;  // [elements] S k (steepest), S c
+  std::vector<uint8_t> contact_;             // [elements] an S04 curve zero on one side of 0
 };
 
 }  // namespace demfem::fem
