@@ -141,8 +141,10 @@ struct PairBatch {
         b.k[q] = k;
         b.i[q] = static_cast<uint32_t>(i);
         b.j[q] = j;
-        b.first[q] = !was;
-        b.exit[q] = gone;
+        if constexpr (kLinear) {  // only the linear dashpot reads them
+          b.first[q] = !was;
+          b.exit[q] = gone;
+        }
         b.dx[q] = d.x;
         b.dy[q] = d.y;
         b.dz[q] = d.z;
