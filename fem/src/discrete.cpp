@@ -139,28 +139,30 @@ double DiscreteSet::initial_energy() const {
   return sum;
 }
 
-double DiscreteSet::force(size_t k, const Vec3* x, const Vec3* v, double* elongation) const {
+DiscreteSet::State DiscreteSet::state(size_t k, const Vec3* x, const Vec3* v) const {
   const DiscreteElement& e = e_[k];
   const Vec3 d = x[e.n2] - x[e.n1];
-  const double l = norm(d);
-  const Vec3 n = (1.0 / l) * d;
-  const double stretch = l - length0_[k] + e.offset;
-  if (elongation) *elongation = stretch;
-  return e.scale * law(mat_[static_cast<size_t>(e.material)], stretch, dot(v[e.n2] - v[e.n1], n));
+  State st;
+  st.length = norm(d);
+  st.n = (1.0 / st.length) * d;
+  st.elongation = st.length - length0_[k] + e.offset;
+  st.force =
+      e.scale * law(mat_[static_cast<size_t>(e.material)], st.elongation, dot(v[e.n2] - v[e.n1], st.n));
+  return st;
+}
+
+double DiscreteSet::force(size_t k, const Vec3* x, const Vec3* v, double* elongation) const {
+  const State st = state(k, x, v);
+  if (elongation) *elongation = st.elongation;
+  return st.force;
 }
 
 int64_t DiscreteSet::add_forces(const Vec3* x, const Vec3* v, Vec3* f) const {
   for (size_t k = 0; k < e_.size(); ++k) {
-    const DiscreteElement& e = e_[k];
-    const Vec3 d = x[e.n2] - x[e.n1];
-    const double l = norm(d);
-    const Vec3 n = (1.0 / l) * d;
-    const double rate = dot(v[e.n2] - v[e.n1], n);
-    const double stretch = l - length0_[k] + e.offset;
-    const double force = e.scale * law(mat_[static_cast<size_t>(e.material)], stretch, rate);
-    if (!std::isfinite(force) || !(l > 0.0)) return static_cast<int64_t>(k);
-    f[e.n1] += force * n;  // tension pulls N1 toward N2
-    f[e.n2] -= force * n;
+    const State st = state(k, x, v);
+    if (!std::isfinite(st.force) || !(st.length > 0.0)) return static_cast<int64_t>(k);
+    f[e_[k].n1] += st.force * st.n;  // tension pulls N1 toward N2
+    f[e_[k].n2] -= st.force * st.n;
   }
   return -1;
 }

@@ -102,6 +102,12 @@ class DiscreteSet {
 
  private:
   double law(const DiscreteMaterial& m, double elongation, double rate) const;
+  // Element k at x, v: its length, unit vector N1 -> N2, elongation and force.
+  struct State {
+    double length, elongation, force;
+    Vec3 n;
+  };
+  State state(size_t k, const Vec3* x, const Vec3* v) const;
   std::vector<DiscreteElement> e_;
   std::vector<DiscreteMaterial> mat_;
   std::vector<Curve> curves_;                // the curves the materials use, by index (copied from the run's)
